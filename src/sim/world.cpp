@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <chrono>
 #include <cmath>
 #include <numbers>
 #include <optional>
@@ -228,6 +229,7 @@ struct World::Impl {
   bool water_touched = false;
   RunResult result;
   TraceRow row{};
+  double solve_us_pending = kNaN;  ///< solve time of a plan not yet in a trace row [us]
 
   Impl(const Scenario& s, std::uint64_t sd)
       : sc(validated(s)),
@@ -603,7 +605,11 @@ struct World::Impl {
     plan_initial_state(t, ps.x);
     const bool due = planner.due(t, state);
     if (due && sink) sink->plan_begin(t);
+    const auto t_solve = std::chrono::steady_clock::now();
     const planner::PlanOutput& plan = planner.update(ps, state, deck_pred);
+    const double solve_us =
+        std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t_solve)
+            .count();
     if (due && sink) sink->plan_end(t, plan);
     RunCounters& c = result.counters;
     switch (plan.status) {
@@ -613,6 +619,8 @@ struct World::Impl {
         if (plan.status == planner::PlanStatus::kFallback) ++c.plan_fallbacks;
         c.max_qp_iterations = std::max<long>(c.max_qp_iterations, plan.mpc.iterations);
         if (plan.mpc.max_slack > 1e-6) ++c.softened_plans;
+        solve_us_pending = solve_us;
+        if (sink) sink->plan(t, plan.mpc.trajectory, solve_us);
         if (controller.set_trajectory(plan.mpc.trajectory) !=
             control::TrajectoryAccept::kAccepted) {
           ++c.trajectories_rejected;
@@ -754,6 +762,8 @@ struct World::Impl {
     LandingMetrics& m = result.metrics;
     const Eigen::Vector3d r_p = R_pad.transpose() * (s.p_w - p_pad);
     m.position_error_m = std::hypot(r_p.x(), r_p.y());
+    m.touchdown_x_pad_m = r_p.x();
+    m.touchdown_y_pad_m = r_p.y();
     const Eigen::Vector3d v_deck = v_pad + w_pad.cross(s.p_w - p_pad);
     const Eigen::Vector3d v_rel_p = R_pad.transpose() * (s.v_w - v_deck);
     m.horizontal_velocity_error_mps = std::hypot(v_rel_p.x(), v_rel_p.y());
@@ -876,6 +886,8 @@ struct World::Impl {
     row.t_last_link_s = t_last_link;
     row.touchdown_detected = detector.touchdown();
     row.rotor_omega_radps = uav.state().rotor_omega_radps;
+    row.solve_us = solve_us_pending;
+    solve_us_pending = kNaN;
     sink.row(row);
   }
 };
@@ -908,6 +920,9 @@ const RunResult& World::result() const {
 }
 const Scenario& World::scenario() const {
   return impl_->sc;
+}
+const sea::WaveField& World::waves() const {
+  return impl_->waves;
 }
 
 RunResult run_landing(const Scenario& scenario, std::uint64_t seed, TraceSink* sink) {

@@ -65,6 +65,10 @@ struct LandingMetrics {
   double total_time_s = kNaN;
   /// LANDING -> FOLLOW/Climb fallbacks (the state machine's count) [-].
   int aborted_landings = 0;
+  /// The UAV centre at the first contact in the pad frame P (x forward, y left, from the
+  /// pad centre; position_error_m = hypot(x, y)) [m].
+  double touchdown_x_pad_m = kNaN;
+  double touchdown_y_pad_m = kNaN;
 };
 
 /// The first failed criterion (or success).
@@ -160,16 +164,24 @@ struct TraceRow {
   double t_last_link_s = kNaN;    ///< arrival of the last USV link message [s]
   bool touchdown_detected = false;
   Eigen::Vector4d rotor_omega_radps = Eigen::Vector4d::Zero();
+  /// Wall-clock time of the planner solve (TrajectoryGenerator::update: reference and
+  /// MPC) of the newest plan since the previous row (at trace_hz = mission_hz: the plan
+  /// of this row's tick), std::chrono::steady_clock; NaN without a new plan [us].
+  double solve_us = kNaN;
 };
 
-/// Receives the trace. Optional hooks let the caller time the planner (the core keeps
-/// no clock): plan_begin()/plan_end() bracket every planner solve.
+/// Receives the trace. Optional hooks: plan_begin()/plan_end() bracket every due planner
+/// update; plan() receives every new plan (PlanStatus kPlanned or kFallback): its time,
+/// the MPC's planned horizon (mpc::kHorizon samples at t_s + k mpc::kStepS, sample 0 the
+/// initial state) and the solve's wall-clock time (steady_clock around the planner's
+/// update, measured by the world; the only clock the core reads) [us].
 class TraceSink {
  public:
   virtual ~TraceSink() = default;
   virtual void row(const TraceRow& r) = 0;
   virtual void plan_begin(double /*t_s*/) {}
   virtual void plan_end(double /*t_s*/, const planner::PlanOutput& /*out*/) {}
+  virtual void plan(double /*t_s*/, const mpc::Trajectory& /*horizon*/, double /*solve_us*/) {}
 };
 
 class World;
@@ -200,6 +212,8 @@ class World {
   mission::State mission_state() const;
   const RunResult& result() const;  ///< so far (final after the end)
   const Scenario& scenario() const;
+  /// The sea the run uses (the scenario's waves with the run's seeded phases).
+  const sea::WaveField& waves() const;
 
  private:
   struct Impl;
