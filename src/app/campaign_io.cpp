@@ -193,11 +193,28 @@ std::vector<RunRecord> read_runs_csv(const std::string& path) {
   std::string line;
   std::getline(in, line);
   const auto header = split_csv_line(line);
-  const std::size_t ncols = 8 + kMetricNames.size();
-  if (header.size() != ncols || header[0] != "group") {
-    throw ConfigError(fmt::format("{}:1: expected the runs.csv header with {} columns, got {}",
-                                  path, ncols, header.size()));
+  constexpr std::array<std::string_view, 8> kFixed = {
+      "group", "method", "group_index", "run_index", "seed", "touchdown", "success", "outcome"};
+  // Column of every fixed field and metric by name (npos: an optional metric not there).
+  std::array<std::size_t, kMetricNames.size()> metric_col{};
+  std::string missing;
+  for (std::size_t i = 0; i < kFixed.size(); ++i) {
+    if (i >= header.size() || header[i] != kFixed[i]) missing += fmt::format(" {}", kFixed[i]);
   }
+  for (std::size_t m = 0; m < kMetricNames.size(); ++m) {
+    const auto it = std::find(header.begin(), header.end(), kMetricNames[m]);
+    metric_col[m] =
+        it == header.end() ? std::string::npos : static_cast<std::size_t>(it - header.begin());
+    if (it == header.end() && m < kFirstOptionalMetric) {
+      missing += fmt::format(" {}", kMetricNames[m]);
+    }
+  }
+  if (!missing.empty()) {
+    throw ConfigError(fmt::format(
+        "{}:1: expected the runs.csv header (group,method,...), missing or misplaced:{}", path,
+        missing));
+  }
+  const std::size_t ncols = header.size();
   std::vector<RunRecord> runs;
   int lineno = 1;
   while (std::getline(in, line)) {
@@ -221,8 +238,10 @@ std::vector<RunRecord> read_runs_csv(const std::string& path) {
       r.success = f[6] == "1";
       r.outcome = f[7];
       for (std::size_t m = 0; m < kMetricNames.size(); ++m) {
-        const std::string& s = f[8 + m];
-        r.metrics[m] = s == "nan" ? std::numeric_limits<double>::quiet_NaN() : std::stod(s);
+        const std::string s =
+            metric_col[m] == std::string::npos ? std::string("nan") : f[metric_col[m]];
+        r.metrics[m] =
+            s == "nan" || s.empty() ? std::numeric_limits<double>::quiet_NaN() : std::stod(s);
       }
     } catch (const std::exception&) {
       throw ConfigError(fmt::format("{}:{}: malformed row", path, lineno));

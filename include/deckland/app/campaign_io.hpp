@@ -18,16 +18,21 @@
 
 namespace deckland::app {
 
-/// The touchdown metrics of DESIGN.md §10, in the column order of runs.csv.
-inline constexpr std::array<std::string_view, 9> kMetricNames = {"position_error_m",
-                                                                 "horizontal_velocity_error_mps",
-                                                                 "vertical_impact_velocity_mps",
-                                                                 "roll_error_deg",
-                                                                 "pitch_error_deg",
-                                                                 "yaw_error_deg",
-                                                                 "landing_duration_s",
-                                                                 "total_time_s",
-                                                                 "aborted_landings"};
+/// The touchdown metrics of DESIGN.md §10, in the column order of runs.csv, then the
+/// touchdown point in the pad frame (sim::LandingMetrics::touchdown_{x,y}_pad_m).
+inline constexpr std::array<std::string_view, 11> kMetricNames = {"position_error_m",
+                                                                  "horizontal_velocity_error_mps",
+                                                                  "vertical_impact_velocity_mps",
+                                                                  "roll_error_deg",
+                                                                  "pitch_error_deg",
+                                                                  "yaw_error_deg",
+                                                                  "landing_duration_s",
+                                                                  "total_time_s",
+                                                                  "aborted_landings",
+                                                                  "touchdown_x_pad_m",
+                                                                  "touchdown_y_pad_m"};
+/// Metrics a runs.csv of an older deckland may lack (read as NaN).
+inline constexpr std::size_t kFirstOptionalMetric = 9;
 
 /// One landing of a campaign.
 struct RunRecord {
@@ -72,6 +77,8 @@ std::string progress_line(int done, int total, double elapsed_s);
 
 /// runs.csv: one header line, one row per run, sorted by (group_index, run_index).
 void write_runs_csv(const std::string& path, const std::vector<RunRecord>& runs);
+/// Columns are found by name; the touchdown_{x,y}_pad_m columns may be absent (an older
+/// runs.csv), and are then NaN.
 /// @throws ConfigError naming the file and line of a malformed row.
 std::vector<RunRecord> read_runs_csv(const std::string& path);
 

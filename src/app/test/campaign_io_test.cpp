@@ -125,5 +125,84 @@ TEST(CampaignIo, CsvRoundTripAndShardMergeEqualsWhole) {
   fs::remove_all(dir);
 }
 
+TEST(CampaignIo, TouchdownPointColumnsRoundTripThroughMerge) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / "deckland_campaign_io_touchdown_test";
+  fs::remove_all(dir);
+  CampaignMeta meta;
+  meta.campaign = "t";
+  meta.seed = 2;
+  meta.groups = {{"a0.5-T5/mpc-faa", "mpc-faa"}};
+  std::vector<RunRecord> all;
+  for (int i = 0; i < 6; ++i) {
+    RunRecord r = make_run(0, i, i != 2, 0.1 * i);
+    r.group = "a0.5-T5/mpc-faa";
+    // Values with no short decimal form, and a negative one: the CSV must keep them.
+    r.metrics[9] = i == 2 ? std::nan("") : std::sqrt(2.0) * 0.1 * (i - 3);
+    r.metrics[10] = i == 2 ? std::nan("") : -1.0 / (7.0 + i);
+    all.push_back(r);
+  }
+  std::vector<std::string> shard_dirs;
+  for (int k = 0; k < 2; ++k) {
+    std::vector<RunRecord> part;
+    for (std::size_t i = static_cast<std::size_t>(k); i < all.size(); i += 2)
+      part.push_back(all[i]);
+    const fs::path d = dir / fmt::format("shard{}", k);
+    fs::create_directories(d);
+    write_runs_csv((d / "runs.csv").string(), part);
+    std::ofstream((d / "summary.json").string()) << summarize_campaign(meta, part).dump();
+    shard_dirs.push_back(d.string());
+  }
+  const nlohmann::json merged = merge_campaign_dirs(shard_dirs, (dir / "merged").string());
+  std::ifstream in(dir / "merged" / "runs.csv");
+  std::string header;
+  std::getline(in, header);
+  EXPECT_NE(header.find(",touchdown_x_pad_m,touchdown_y_pad_m"), std::string::npos) << header;
+  const auto back = read_runs_csv((dir / "merged" / "runs.csv").string());
+  ASSERT_EQ(back.size(), all.size());
+  for (std::size_t i = 0; i < all.size(); ++i) {
+    for (std::size_t m : {std::size_t{9}, std::size_t{10}}) {
+      if (std::isnan(all[i].metrics[m])) {
+        EXPECT_TRUE(std::isnan(back[i].metrics[m])) << i;
+      } else {
+        EXPECT_EQ(back[i].metrics[m], all[i].metrics[m]) << i << " " << kMetricNames[m];
+      }
+    }
+  }
+  // summary.json has their statistics like every metric (mean over the touchdowns).
+  double sum = 0.0;
+  for (const auto& r : all) sum += std::isnan(r.metrics[9]) ? 0.0 : r.metrics[9];
+  EXPECT_NEAR(merged["groups"][0]["metrics"]["touchdown_x_pad_m"]["mean"].get<double>(), sum / 5,
+              1e-12);
+  fs::remove_all(dir);
+}
+
+TEST(CampaignIo, ReadsAnOlderRunsCsvWithoutTheTouchdownPoint) {
+  namespace fs = std::filesystem;
+  const fs::path p = fs::temp_directory_path() / "deckland_campaign_io_old_runs.csv";
+  std::ofstream(p) << "group,method,group_index,run_index,seed,touchdown,success,outcome,"
+                      "position_error_m,horizontal_velocity_error_mps,"
+                      "vertical_impact_velocity_mps,roll_error_deg,pitch_error_deg,"
+                      "yaw_error_deg,landing_duration_s,total_time_s,aborted_landings\n"
+                      "g,mpc-faa,0,0,7,1,1,success,0.2,0.3,0.4,1,2,3,10,40,0\n";
+  const auto runs = read_runs_csv(p.string());
+  ASSERT_EQ(runs.size(), 1u);
+  EXPECT_DOUBLE_EQ(runs[0].metrics[0], 0.2);
+  EXPECT_DOUBLE_EQ(runs[0].metrics[7], 40.0);
+  EXPECT_TRUE(std::isnan(runs[0].metrics[9]));
+  EXPECT_TRUE(std::isnan(runs[0].metrics[10]));
+  // A required metric missing is still an error that names it.
+  std::ofstream(p) << "group,method,group_index,run_index,seed,touchdown,success,outcome,"
+                      "position_error_m\n";
+  try {
+    read_runs_csv(p.string());
+    FAIL() << "expected ConfigError";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("horizontal_velocity_error_mps"), std::string::npos)
+        << e.what();
+  }
+  fs::remove(p);
+}
+
 }  // namespace
 }  // namespace deckland::app
