@@ -29,17 +29,19 @@ void add_simulate_command(CLI::App& app) {
   cmd->add_option("scenario", opt->scenario, "Scenario YAML file")->required();
   cmd->add_option("--seed", opt->seed,
                   "Run seed: randomisation, wave phases, sensor noise (default: the file's seed)");
-  cmd->add_option("--out", opt->out, "Output directory for run.json and trace.csv");
+  cmd->add_option("--out", opt->out, "Output directory for run.json, trace.csv and plan.csv");
   cmd->add_option("--set", opt->set, "Override a scenario key before loading: key.path=value")
       ->allow_extra_args(false);
-  cmd->add_flag("--no-trace", opt->no_trace, "Do not write trace.csv");
+  cmd->add_flag("--no-trace", opt->no_trace, "Do not write trace.csv and plan.csv");
   cmd->add_flag("--json", opt->json, "Print run.json instead of the summary");
   cmd->callback([opt] {
     const LoadedScenario loaded = load_scenario_file(opt->scenario, opt->set, opt->seed);
     std::filesystem::create_directories(opt->out);
     const std::string trace =
         opt->no_trace ? std::string() : (std::filesystem::path(opt->out) / "trace.csv").string();
-    const SimulationResult run = simulate(loaded, trace);
+    const std::string plan =
+        opt->no_trace ? std::string() : (std::filesystem::path(opt->out) / "plan.csv").string();
+    const SimulationResult run = simulate(loaded, trace, plan);
     const nlohmann::json j = run_json(loaded, run);
     const std::string run_path = (std::filesystem::path(opt->out) / "run.json").string();
     std::ofstream out(run_path);
@@ -49,7 +51,7 @@ void add_simulate_command(CLI::App& app) {
       fmt::print("{}\n", j.dump(2));
     } else {
       fmt::print("{}", format_run_summary(j));
-      fmt::print("  -> {}{}\n", run_path, trace.empty() ? "" : ", " + trace);
+      fmt::print("  -> {}{}\n", run_path, trace.empty() ? "" : ", " + trace + ", " + plan);
     }
   });
 }

@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 #include <fstream>
+#include <limits>
 #include <numbers>
 #include <stdexcept>
 
@@ -49,17 +50,20 @@ double quantile(std::vector<double> v, double q) {
   return v[std::min(v.size() - 1, rank == 0 ? 0 : rank - 1)];
 }
 
-/// Writes TraceRow lines and times the planner.
+void open_csv(std::ofstream& out, const std::string& path, const std::vector<std::string>& cols) {
+  out.open(path);
+  if (!out) throw std::runtime_error(fmt::format("{}: cannot write", path));
+  for (std::size_t i = 0; i < cols.size(); ++i) out << (i ? "," : "") << cols[i];
+  out << '\n';
+}
+
+/// Writes TraceRow lines (trace.csv) and the planned horizons (plan.csv), and keeps the
+/// world's solve times.
 class CsvTrace : public sim::TraceSink {
  public:
-  explicit CsvTrace(const std::string& path) {
-    if (!path.empty()) {
-      out_.open(path);
-      if (!out_) throw std::runtime_error(fmt::format("{}: cannot write", path));
-      const auto& cols = trace_csv_columns();
-      for (std::size_t i = 0; i < cols.size(); ++i) out_ << (i ? "," : "") << cols[i];
-      out_ << '\n';
-    }
+  CsvTrace(const std::string& path, const std::string& plan_path) {
+    if (!path.empty()) open_csv(out_, path, trace_csv_columns());
+    if (!plan_path.empty()) open_csv(plan_out_, plan_path, plan_csv_columns());
   }
   void row(const sim::TraceRow& r) override {
     ++rows_;
@@ -89,19 +93,31 @@ class CsvTrace : public sim::TraceSink {
     add(r.thrust_cmd_n);
     line += fmt::format(",{},{}", r.feet_in_contact, r.touchdown_detected ? 1 : 0);
     for (int i = 0; i < 4; ++i) add(r.rotor_omega_radps[i]);
+    add(r.solve_us);
     out_ << line << '\n';
   }
-  void plan_begin(double /*t_s*/) override { t0_ = std::chrono::steady_clock::now(); }
-  void plan_end(double /*t_s*/, const planner::PlanOutput& /*out*/) override {
-    times_.seconds.push_back(
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count());
+  void plan(double t_s, const mpc::Trajectory& horizon, double solve_us) override {
+    times_.seconds.push_back(1e-6 * solve_us);
+    ++plans_;
+    if (!plan_out_.is_open()) return;
+    // mpc::kHorizon rows per plan; samples beyond the trajectory's size are NaN.
+    const std::string t = fmt::format("{:.3f}", t_s);
+    for (int k = 0; k < mpc::kHorizon; ++k) {
+      const bool ok = k < horizon.size;
+      const mpc::TrajectorySample& smp = horizon.samples[static_cast<std::size_t>(k)];
+      const double nan = std::numeric_limits<double>::quiet_NaN();
+      plan_out_ << t << ',' << k << ',' << csv_num(ok ? smp.p_w.x() : nan) << ','
+                << csv_num(ok ? smp.p_w.y() : nan) << ',' << csv_num(ok ? smp.p_w.z() : nan) << ','
+                << csv_num(ok ? smp.euler.z() * kRadToDeg : nan) << '\n';
+    }
   }
   SolveTimes times_;
   long rows_ = 0;
+  long plans_ = 0;
 
  private:
   std::ofstream out_;
-  std::chrono::steady_clock::time_point t0_{};
+  std::ofstream plan_out_;
 };
 
 nlohmann::json metrics_json(const sim::LandingMetrics& m) {
@@ -113,7 +129,9 @@ nlohmann::json metrics_json(const sim::LandingMetrics& m) {
           {"yaw_error_deg", num(m.yaw_error_deg)},
           {"landing_duration_s", num(m.landing_duration_s)},
           {"total_time_s", num(m.total_time_s)},
-          {"aborted_landings", m.aborted_landings}};
+          {"aborted_landings", m.aborted_landings},
+          {"touchdown_x_pad_m", num(m.touchdown_x_pad_m)},
+          {"touchdown_y_pad_m", num(m.touchdown_y_pad_m)}};
 }
 
 nlohmann::json counters_json(const sim::RunCounters& c) {
@@ -170,12 +188,45 @@ const std::vector<std::string>& trace_csv_columns() {
                           "rotor1_radps",
                           "rotor2_radps",
                           "rotor3_radps",
-                          "rotor4_radps"}) {
+                          "rotor4_radps",
+                          "solve_us"}) {
       c.emplace_back(f);
     }
     return c;
   }();
   return cols;
+}
+
+const std::vector<std::string>& plan_csv_columns() {
+  static const std::vector<std::string> cols = {"t_plan_s", "k", "x_m", "y_m", "z_m", "yaw_deg"};
+  return cols;
+}
+
+nlohmann::json waves_json(const sea::WaveField& field) {
+  nlohmann::json comps = nlohmann::json::array();
+  for (int i = 0; i < field.num_components(); ++i) {
+    const sea::WaveComponent& c = field.component(i);
+    comps.push_back(
+        {{"amplitude_m", c.amplitude_m},
+         {"wavelength_m", c.wavenumber_radpm > 0.0
+                              ? nlohmann::json(2.0 * std::numbers::pi / c.wavenumber_radpm)
+                              : nlohmann::json()},
+         {"wavenumber_radpm", c.wavenumber_radpm},
+         {"omega_radps", c.omega_radps},
+         {"direction", {c.direction.x(), c.direction.y()}},
+         {"direction_deg", std::atan2(c.direction.y(), c.direction.x()) * kRadToDeg},
+         {"steepness", c.steepness},
+         {"phase_rad", c.phase_rad}});
+  }
+  const sea::WaveParams& p = field.params();
+  return {{"model", p.model == sea::SpectrumModel::kCwr ? "cwr" : "pms"},
+          {"ramp_s", p.ramp_s},
+          {"gravity_mps2", p.gravity_mps2},
+          {"equations",
+           "eq. 27-28: x = x0 - r(t) sum q_i d_i A_i sin(theta_i), zeta = r(t) sum A_i "
+           "cos(theta_i), theta_i = k_i d_i . x0 - omega_i t + phase_i, r(t) = "
+           "smootherstep(t / ramp_s) (1 if ramp_s = 0)"},
+          {"components", comps}};
 }
 
 double SolveTimes::median_s() const {
@@ -188,14 +239,18 @@ double SolveTimes::max_s() const {
   return quantile(seconds, 1.0);
 }
 
-SimulationResult simulate(const LoadedScenario& loaded, const std::string& trace_path) {
-  CsvTrace trace(trace_path);
+SimulationResult simulate(const LoadedScenario& loaded, const std::string& trace_path,
+                          const std::string& plan_path) {
+  CsvTrace trace(trace_path, plan_path);
   SimulationResult out;
   const auto t0 = std::chrono::steady_clock::now();
-  out.result = sim::run_landing(loaded.scenario, loaded.seed, &trace);
+  sim::World world(loaded.scenario, loaded.seed);
+  out.result = world.run(&trace);
   out.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  out.waves = world.waves();
   out.solve_times = std::move(trace.times_);
   out.trace_rows = trace.rows_;
+  out.plan_rows = trace.plans_;
   return out;
 }
 
@@ -232,14 +287,18 @@ nlohmann::json run_json(const LoadedScenario& loaded, const SimulationResult& ru
                         num(r.pad_estimate_error_w.z())}},
                       {"events", events},
                       {"counters", counters_json(r.counters)},
+                      {"waves", waves_json(run.waves)},
                       {"wall_s", run.wall_s},
-                      {"trace_rows", run.trace_rows}};
+                      {"trace_rows", run.trace_rows},
+                      {"plans", run.plan_rows}};
   if (!run.solve_times.seconds.empty()) {
     j["planner_solve_time_s"] = {{"count", run.solve_times.seconds.size()},
                                  {"median", run.solve_times.median_s()},
                                  {"p99", run.solve_times.p99_s()},
                                  {"max", run.solve_times.max_s()},
-                                 {"measured", "wall clock around each planner update (app)"}};
+                                 {"measured",
+                                  "steady_clock around each planner update that gave a plan "
+                                  "(sim::World; per plan in trace.csv solve_us)"}};
   }
   return j;
 }
@@ -264,7 +323,9 @@ RunRecord run_record(const sim::RunResult& result, const std::string& group,
                  m.yaw_error_deg,
                  m.landing_duration_s,
                  m.total_time_s,
-                 static_cast<double>(m.aborted_landings)};
+                 static_cast<double>(m.aborted_landings),
+                 m.touchdown_x_pad_m,
+                 m.touchdown_y_pad_m};
   return rec;
 }
 
