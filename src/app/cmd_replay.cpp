@@ -1,6 +1,7 @@
 /// `deckland replay DIR [--html FILE] [--rate HZ]`: one self-contained HTML page that
 /// replays a run directory of `deckland simulate` in 3D (README "Replay"): the run's own
-/// Gerstner sea, the boat and pad as recorded, the UAV with the horizon ahead of it, the
+/// Gerstner sea (run.json waves), the boat and pad as recorded, the UAV with the MPC's
+/// planned horizon ahead of it (plan.csv), the
 /// state and phase, and the touchdown metrics. Debian's three.js (libjs-three) is read
 /// from /usr/share/javascript/three when the page is written and inlined into it.
 #include <fmt/format.h>
@@ -30,7 +31,7 @@ void add_replay_command(CLI::App& app) {
   auto opt = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand(
       "replay", "Write a self-contained 3D replay page (HTML) of a run directory (simulate)");
-  cmd->add_option("dir", opt->dir, "Run directory (run.json, trace.csv)")->required();
+  cmd->add_option("dir", opt->dir, "Run directory (run.json, trace.csv, plan.csv)")->required();
   cmd->add_option("--html", opt->html, "Output HTML file (default: DIR/replay.html)");
   cmd->add_option("--rate", opt->rate_hz, "Most trace rows per second kept in the page [Hz]")
       ->check(CLI::PositiveNumber);
@@ -39,9 +40,16 @@ void add_replay_command(CLI::App& app) {
     const fs::path dir(opt->dir);
     const fs::path run_path = dir / "run.json";
     const fs::path trace_path = dir / "trace.csv";
+    const fs::path plan_path = dir / "plan.csv";
     if (!fs::is_regular_file(run_path) || !fs::is_regular_file(trace_path)) {
       throw ConfigError(fmt::format(
           "{}: not a run directory (needs run.json and trace.csv from deckland simulate)",
+          opt->dir));
+    }
+    if (!fs::is_regular_file(plan_path)) {
+      throw ConfigError(fmt::format(
+          "{}: no plan.csv (the MPC's planned horizons, written by deckland simulate since "
+          "plan.csv was added): run deckland simulate again",
           opt->dir));
     }
     const fs::path three = fs::path(opt->three_dir) / fs::path(kDebianThreeJs).filename();
@@ -60,8 +68,9 @@ void add_replay_command(CLI::App& app) {
     } catch (const nlohmann::json::parse_error& e) {
       throw ConfigError(fmt::format("{}: invalid JSON: {}", run_path.string(), e.what()));
     }
-    const nlohmann::json data = replay_data(run, run_path.string(), read_text_file(trace_path),
-                                            trace_path.string(), opt->rate_hz);
+    const nlohmann::json data =
+        replay_data(run, run_path.string(), read_text_file(trace_path), trace_path.string(),
+                    read_text_file(plan_path), plan_path.string(), opt->rate_hz);
     const std::string page = build_replay_html(read_text_file(find_tool_file("replay/viewer.html")),
                                                read_text_file(find_tool_file("replay/viewer.js")),
                                                read_text_file(three), read_text_file(orbit), data);

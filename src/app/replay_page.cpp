@@ -8,6 +8,7 @@
 #include <map>
 #include <optional>
 #include <regex>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -21,20 +22,7 @@
 namespace deckland::app {
 namespace {
 
-constexpr double kDegToRad = 3.14159265358979323846 / 180.0;
-/// world.cpp's random stream of the wave phases (enum Stream::kWaves).
-constexpr std::uint64_t kWaveStream = 1;
-
-double json_number(const nlohmann::json& obj, const char* key, double fallback,
-                   const std::string& source) {
-  if (!obj.contains(key)) return fallback;
-  const nlohmann::json& v = obj[key];
-  if (!v.is_number()) {
-    throw ConfigError(
-        fmt::format("{}: scenario.sea.{}: expected a number, got {}", source, key, v.dump()));
-  }
-  return v.get<double>();
-}
+constexpr double kNaNd = std::numeric_limits<double>::quiet_NaN();
 
 /// Rounds for the page (the trace has 6 significant digits; this keeps the page small).
 double round_to(double v, double step) {
@@ -72,46 +60,105 @@ double parse_double(std::string_view s) {
   }
 }
 
+/// plan.csv: blocks of mpc::kHorizon rows (k = 0..kHorizon-1) with one t_plan_s.
+struct PlanTable {
+  std::vector<double> t;    ///< plan times kept
+  std::vector<double> xyz;  ///< kHorizon x 3 per plan kept
+};
+
+PlanTable read_plan_csv(const std::string& text, const std::string& source, double min_dt) {
+  std::istringstream in(text);
+  std::string line;
+  if (!std::getline(in, line)) throw ConfigError(fmt::format("{}: empty file", source));
+  if (!line.empty() && line.back() == '\r') line.pop_back();
+  const std::string expected = "t_plan_s,k,x_m,y_m,z_m,yaw_deg";
+  if (line != expected) {
+    throw ConfigError(fmt::format("{}:1: expected the header {}, got {}", source, expected, line));
+  }
+  PlanTable out;
+  int lineno = 1, k_next = 0;
+  double t_block = kNaNd, t_last_kept = -std::numeric_limits<double>::infinity();
+  bool keep_block = false;
+  while (std::getline(in, line)) {
+    ++lineno;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (line.empty()) continue;
+    const std::vector<std::string_view> f = split_csv_line(line);
+    const double t = f.size() == 6 ? parse_double(f[0]) : kNaNd;
+    const double k = f.size() == 6 ? parse_double(f[1]) : kNaNd;
+    if (f.size() != 6 || !std::isfinite(t) || k != static_cast<double>(k_next) ||
+        (k_next > 0 && t != t_block) || (k_next == 0 && !(t > t_block || std::isnan(t_block)))) {
+      throw ConfigError(fmt::format(
+          "{}:{}: expected row k = {} of a plan ({} rows of t_plan_s,k,x_m,y_m,z_m,yaw_deg per "
+          "plan, plans in time order), got '{}'",
+          source, lineno, k_next, mpc::kHorizon, line));
+    }
+    if (k_next == 0) {
+      t_block = t;
+      keep_block = t - t_last_kept >= min_dt;
+      if (keep_block) {
+        t_last_kept = t;
+        out.t.push_back(t);
+      }
+    }
+    if (keep_block) {
+      for (std::size_t c = 2; c < 5; ++c) out.xyz.push_back(round_to(parse_double(f[c]), 1e-3));
+    }
+    k_next = (k_next + 1) % mpc::kHorizon;
+  }
+  if (k_next != 0) {
+    throw ConfigError(fmt::format("{}:{}: the last plan has {} of {} rows", source, lineno, k_next,
+                                  mpc::kHorizon));
+  }
+  return out;
+}
+
 }  // namespace
 
-sea::WaveParams run_wave_params(const nlohmann::json& run, const std::string& source) {
-  if (!run.contains("scenario") || !run["scenario"].is_object() ||
-      !run["scenario"].contains("sea") || !run["scenario"]["sea"].is_object()) {
-    throw ConfigError(
-        fmt::format("{}: scenario.sea: expected the scenario echo's sea block", source));
+RunSea run_sea(const nlohmann::json& run, const std::string& source) {
+  if (!run.contains("waves") || !run["waves"].is_object()) {
+    throw ConfigError(fmt::format(
+        "{}: waves: expected the run's wave components (written by deckland simulate since "
+        "the waves key was added); this run.json has none: run deckland simulate again",
+        source));
   }
-  if (!run.contains("seed") || !run["seed"].is_number_unsigned()) {
-    throw ConfigError(fmt::format("{}: seed: expected an unsigned integer", source));
-  }
-  const nlohmann::json& s = run["scenario"]["sea"];
-  sea::WaveParams p;
-  if (s.contains("model")) {
-    const std::string model = s["model"].is_string() ? s["model"].get<std::string>() : "";
-    if (model == "cwr") {
-      p.model = sea::SpectrumModel::kCwr;
-    } else if (model == "pms") {
-      p.model = sea::SpectrumModel::kPms;
-    } else {
-      throw ConfigError(fmt::format("{}: scenario.sea.model: expected cwr or pms, got {}", source,
-                                    s["model"].dump()));
+  const nlohmann::json& w = run["waves"];
+  auto number = [&](const nlohmann::json& obj, const char* key, const std::string& where) {
+    if (!obj.contains(key) || !obj[key].is_number()) {
+      throw ConfigError(fmt::format("{}: {}.{}: expected a number, got {}", source, where, key,
+                                    obj.contains(key) ? obj[key].dump() : "nothing"));
     }
+    return obj[key].get<double>();
+  };
+  RunSea out;
+  out.ramp_s = number(w, "ramp_s", "waves");
+  if (!w.contains("components") || !w["components"].is_array()) {
+    throw ConfigError(fmt::format("{}: waves.components: expected an array", source));
   }
-  p.amplitude_m = json_number(s, "amplitude_m", p.amplitude_m, source);
-  p.period_s = json_number(s, "period_s", p.period_s, source);
-  p.components = static_cast<int>(json_number(s, "components", p.components, source));
-  p.scale = json_number(s, "scale", p.scale, source);
-  p.direction_rad =
-      json_number(s, "direction_deg", p.direction_rad / kDegToRad, source) * kDegToRad;
-  p.angle_rad = json_number(s, "angle_deg", p.angle_rad / kDegToRad, source) * kDegToRad;
-  p.steepness = json_number(s, "steepness", p.steepness, source);
-  p.gain = json_number(s, "gain", p.gain, source);
-  p.ramp_s = json_number(s, "ramp_s", p.ramp_s, source);
-  p.phase_seed = sim::stream_seed(run["seed"].get<std::uint64_t>(), kWaveStream);
-  return p;
+  for (std::size_t i = 0; i < w["components"].size(); ++i) {
+    const nlohmann::json& c = w["components"][i];
+    const std::string where = fmt::format("waves.components[{}]", i);
+    if (!c.is_object()) throw ConfigError(fmt::format("{}: {}: expected an object", source, where));
+    sea::WaveComponent k;
+    k.amplitude_m = number(c, "amplitude_m", where);
+    k.omega_radps = number(c, "omega_radps", where);
+    k.wavenumber_radpm = number(c, "wavenumber_radpm", where);
+    k.steepness = number(c, "steepness", where);
+    k.phase_rad = number(c, "phase_rad", where);
+    const nlohmann::json& d = c.contains("direction") ? c["direction"] : nlohmann::json();
+    if (!d.is_array() || d.size() != 2 || !d[0].is_number() || !d[1].is_number()) {
+      throw ConfigError(
+          fmt::format("{}: {}.direction: expected [x, y], got {}", source, where, d.dump()));
+    }
+    k.direction = Eigen::Vector2d(d[0].get<double>(), d[1].get<double>());
+    out.components.push_back(k);
+  }
+  return out;
 }
 
 nlohmann::json replay_data(const nlohmann::json& run, const std::string& run_source,
                            const std::string& trace_csv, const std::string& trace_source,
+                           const std::string& plan_csv, const std::string& plan_source,
                            double max_rate_hz) {
   if (run.value("schema", "") != "deckland.run.v1") {
     throw ConfigError(fmt::format("{}: schema: expected deckland.run.v1, got {}", run_source,
@@ -149,19 +196,12 @@ nlohmann::json replay_data(const nlohmann::json& run, const std::string& run_sou
   if (!missing.empty()) {
     throw ConfigError(fmt::format("{}:1: missing columns: {}", trace_source, missing));
   }
-  // A planned horizon, if the trace has one: plan<k>_{x,y,z}_m for k = 1..K.
-  int plan_steps = 0;
-  while (col.contains(fmt::format("plan{}_x_m", plan_steps + 1)) &&
-         col.contains(fmt::format("plan{}_y_m", plan_steps + 1)) &&
-         col.contains(fmt::format("plan{}_z_m", plan_steps + 1))) {
-    ++plan_steps;
-  }
 
   const double t_contact =
       run.contains("first_contact_time_s") && run["first_contact_time_s"].is_number()
           ? run["first_contact_time_s"].get<double>()
           : std::numeric_limits<double>::quiet_NaN();
-  std::vector<double> t, uav, deck, ref, plan;
+  std::vector<double> t, uav, deck, ref;
   std::vector<int> state_idx, phase_idx, feet;
   std::vector<std::string> states, phases;
   auto index_of = [](std::vector<std::string>& names, std::string_view name) {
@@ -187,11 +227,6 @@ nlohmann::json replay_data(const nlohmann::json& run, const std::string& run_sou
       }
     }
     for (const char* c : {"ref_x_m", "ref_y_m", "ref_z_m"}) ref.push_back(round_to(get(c), 1e-3));
-    for (int k = 1; k <= plan_steps; ++k) {
-      for (const char* a : {"x", "y", "z"}) {
-        plan.push_back(round_to(get(fmt::format("plan{}_{}_m", k, a)), 1e-3));
-      }
-    }
     state_idx.push_back(index_of(states, f[col.at("state")]));
     phase_idx.push_back(index_of(phases, f[col.at("phase")]));
     const double fc = get("feet_in_contact");
@@ -234,14 +269,14 @@ nlohmann::json replay_data(const nlohmann::json& run, const std::string& run_sou
       {"t", num_array(t)},     {"uav", num_array(uav)}, {"deck", num_array(deck)},
       {"ref", num_array(ref)}, {"state", state_idx},    {"phase", phase_idx},
       {"states", states},      {"phases", phases},      {"feet", feet}};
-  if (plan_steps > 0) trace["plan"] = num_array(plan);
 
-  // --- the sea
-  const sea::WaveParams wp = run_wave_params(run, run_source);
-  const sea::WaveField field(wp);
+  // --- the planned horizons (plan.csv): kept at most max_rate_hz plans per second
+  const PlanTable plans = read_plan_csv(plan_csv, plan_source, min_dt);
+
+  // --- the sea: run.json's own components (the world's)
+  const RunSea rs = run_sea(run, run_source);
   nlohmann::json components = nlohmann::json::array();
-  for (int i = 0; i < field.num_components(); ++i) {
-    const sea::WaveComponent& c = field.component(i);
+  for (const sea::WaveComponent& c : rs.components) {
     components.push_back({{"amplitude_m", c.amplitude_m},
                           {"omega_radps", c.omega_radps},
                           {"wavenumber_radpm", c.wavenumber_radpm},
@@ -249,13 +284,9 @@ nlohmann::json replay_data(const nlohmann::json& run, const std::string& run_sou
                           {"steepness", c.steepness},
                           {"phase_rad", c.phase_rad}});
   }
-  nlohmann::json sea_json = {
-      {"model", wp.model == sea::SpectrumModel::kCwr ? "cwr" : "pms"},
-      {"amplitude_m", wp.amplitude_m},
-      {"period_s", wp.period_s},
-      {"ramp_s", wp.ramp_s},
-      {"components", components},
-      {"phases", "drawn as the world draws them for the run's seed (sim::stream_seed)"}};
+  nlohmann::json sea_json = {{"ramp_s", rs.ramp_s},
+                             {"components", components},
+                             {"source", "run.json waves (the components the world used)"}};
 
   // --- geometry (module defaults; the pad size is the run's own)
   const usv::UsvParams usv_defaults{};
@@ -275,20 +306,16 @@ nlohmann::json replay_data(const nlohmann::json& run, const std::string& run_sou
                                    {"landing_gear_height_m", uav_defaults.landing_gear_height_m},
                                    {"foot_half_span_m", uav_defaults.foot_half_span_m}};
 
-  nlohmann::json horizon;
-  if (plan_steps > 0) {
-    horizon = {{"kind", "plan"},
-               {"steps", plan_steps},
-               {"label", "MPC planned horizon (trace.csv plan columns)"}};
-  } else {
-    horizon = {
-        {"kind", "reference"},
-        {"steps", mpc::kHorizon},
-        {"step_s", mpc::kStepS},
-        {"label", fmt::format("tracker reference over the next {:.0f} s as recorded (trace.csv "
-                              "has no planned-horizon columns)",
-                              mpc::kHorizon * mpc::kStepS)}};
-  }
+  const nlohmann::json horizon = {
+      {"kind", "plan"},
+      {"steps", mpc::kHorizon},
+      {"step_s", mpc::kStepS},
+      {"plans", plans.t.size()},
+      {"t", num_array(plans.t)},
+      {"xyz", num_array(plans.xyz)},
+      {"label", fmt::format("the MPC's planned horizon ({} x {:.1f} s) of the last planner cycle "
+                            "(plan.csv)",
+                            mpc::kHorizon, mpc::kStepS)}};
 
   nlohmann::json run_meta = nlohmann::json::object();
   for (const char* key : {"scenario_name", "description", "seed", "outcome", "success", "touchdown",

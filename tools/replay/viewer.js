@@ -4,7 +4,11 @@
 // World frame W is ENU with z up and z = 0 the undisturbed sea (as in deckland). The sea
 // is eq. 27-28 of the paper in the forward (displaced-grid) form: every grid vertex is an
 // undisturbed point x0, drawn at x0 - r sum q_i d_i A_i sin(theta_i), zeta = r sum A_i
-// cos(theta_i), theta_i = k_i d_i . x0 - w_i t + phi_i, with the run's own components.
+// cos(theta_i), theta_i = k_i d_i . x0 - w_i t + phi_i, with the run's own components
+// (run.json "waves": the components the world used, not re-derived here).
+//
+// The green line is the MPC's planned horizon (plan.csv) of the last planner cycle at or
+// before the shown time: 20 samples 0.1 s apart, sample 0 the MPC's initial state.
 //
 // URL hash options: #t=<seconds|touchdown|end>&cam=<uav|deck|orbit>&speed=<x>&play=1,
 // and #selftest (the headless-browser test: see tools/test/viz_test.py).
@@ -32,7 +36,7 @@
   }
   var T = floats(TR.t), N = T.length;
   var UAV = floats(TR.uav), DECK = floats(TR.deck), REF = floats(TR.ref);
-  var PLAN = TR.plan ? floats(TR.plan) : null;
+  var PLAN_T = floats(HOR.t), PLAN = floats(HOR.xyz), NPLAN = PLAN_T.length;
   var t0 = T[0], tEnd = T[N - 1];
   var tContact = (typeof RUN.first_contact_time_s === 'number') ? RUN.first_contact_time_s : NaN;
 
@@ -249,40 +253,42 @@
   var uavPath = pathLine(UAV, 6, 0xffd966);
   var deckPath = pathLine(DECK, 6, 0xff7b6b);
 
-  // The horizon ahead of the UAV.
-  var H = HOR.steps + 1;
+  // The planned horizon ahead of the UAV (plan.csv).
+  var H = HOR.steps;
   var horGeom = new THREE.BufferGeometry();
   var horPts = new Float32Array(3 * H);
   horGeom.setAttribute('position', new THREE.BufferAttribute(horPts, 3));
   var horLine = new THREE.Line(horGeom, new THREE.LineBasicMaterial({ color: 0x2ee66b }));
   var horDots = new THREE.Points(horGeom, new THREE.PointsMaterial({ color: 0x2ee66b, size: 0.18 }));
+  horLine.name = 'planned-horizon'; horDots.name = 'planned-horizon-samples';
   horLine.frustumCulled = false; horDots.frustumCulled = false;
   scene.add(horLine); scene.add(horDots);
-  var horizonCount = 0;
-  function updateHorizon(t, i) {
-    var n = 0;
-    if (HOR.kind === 'plan' && PLAN) {
-      var k = HOR.steps;
-      horPts[0] = UAV[6 * i]; horPts[1] = UAV[6 * i + 1]; horPts[2] = UAV[6 * i + 2]; n = 1;
-      for (var s = 0; s < k; ++s) {
-        var x = PLAN[(i * k + s) * 3], y = PLAN[(i * k + s) * 3 + 1], z = PLAN[(i * k + s) * 3 + 2];
+  var horizonCount = 0, horizonPlan = -1;
+  function planAt(t) {  // last plan with PLAN_T[p] <= t, or -1
+    var lo = 0, hi = NPLAN - 1;
+    if (NPLAN === 0 || t < PLAN_T[0]) return -1;
+    if (t >= PLAN_T[hi]) return hi;
+    while (hi - lo > 1) {
+      var mid = (lo + hi) >> 1;
+      if (PLAN_T[mid] <= t) lo = mid; else hi = mid;
+    }
+    return lo;
+  }
+  function updateHorizon(t) {
+    var p = planAt(t), n = 0;
+    // A plan older than its own horizon is stale (the planner stopped): draw none.
+    if (p >= 0 && t - PLAN_T[p] <= H * HOR.step_s) {
+      for (var s = 0; s < H; ++s) {
+        var o = (p * H + s) * 3;
+        var x = PLAN[o], y = PLAN[o + 1], z = PLAN[o + 2];
         if (!isFinite(x) || !isFinite(y) || !isFinite(z)) break;
         horPts[3 * n] = x; horPts[3 * n + 1] = y; horPts[3 * n + 2] = z; ++n;
-      }
-    } else {
-      // The tracker's reference from now to now + steps * step_s, as recorded.
-      for (var s2 = 0; s2 <= HOR.steps; ++s2) {
-        var ts = t + s2 * HOR.step_s;
-        if (ts > tEnd + 1e-9) break;
-        var j = indexAt(ts);
-        var rx = REF[3 * j], ry = REF[3 * j + 1], rz = REF[3 * j + 2];
-        if (!isFinite(rx) || !isFinite(ry) || !isFinite(rz)) { if (n === 0) continue; break; }
-        horPts[3 * n] = rx; horPts[3 * n + 1] = ry; horPts[3 * n + 2] = rz; ++n;
       }
     }
     horGeom.attributes.position.needsUpdate = true;
     horGeom.setDrawRange(0, n);
     horizonCount = n;
+    horizonPlan = n > 0 ? p : -1;
   }
 
   // Touchdown marker: a ring on the pad (child of the boat) where the UAV centre touched.
@@ -350,8 +356,7 @@
   var el = function (id) { return document.getElementById(id); };
   var fmt = function (v, d) { return (typeof v === 'number' && isFinite(v)) ? v.toFixed(d) : '-'; };
   el('hud-horizon').textContent = 'Green: ' + HOR.label + '.';
-  el('legend-horizon').textContent = HOR.kind === 'plan' ? 'MPC planned horizon' :
-                                     'reference ahead (' + (HOR.steps * HOR.step_s).toFixed(1) + ' s)';
+  el('legend-horizon').textContent = 'MPC planned horizon (' + (H * HOR.step_s).toFixed(1) + ' s)';
   el('legend-title').textContent = (RUN.scenario_name || 'run') + ', seed ' + RUN.seed;
   (function fillMetrics() {
     var m = RUN.metrics || {};
@@ -393,7 +398,7 @@
     boat.position.set(pd[0], pd[1], pd[2]);
     boat.rotation.set(pd[3], pd[4], pd[5], 'ZYX');
     updateSea(tNow, pd[0], pd[1]);
-    updateHorizon(tNow, i);
+    updateHorizon(tNow);
     uavPath.geometry.setDrawRange(0, i + 1);
     deckPath.geometry.setDrawRange(0, i + 1);
     tdMarker.visible = isFinite(tContact) && tNow >= tContact;
@@ -466,7 +471,14 @@
   window.deckland = {
     seek: renderAt, play: function () { setPlaying(true); }, pause: function () { setPlaying(false); },
     setCamera: function (m) { setCamera(m); renderAt(tNow); }, time: function () { return tNow; },
-    data: D
+    data: D,
+    // Debug hook: the planned-horizon line and what it shows now.
+    horizon: function () {
+      var obj = scene.getObjectByName('planned-horizon');
+      return { in_scene: !!obj && obj.parent === scene && obj.type === 'Line', points: horizonCount,
+               plan_index: horizonPlan, plan_t: horizonPlan >= 0 ? PLAN_T[horizonPlan] : null,
+               first: horizonCount > 0 ? [horPts[0], horPts[1], horPts[2]] : null };
+    }
   };
 
   function canvasStats() {
@@ -508,7 +520,7 @@
   }
   if (selftest) {
     var res = { three_revision: THREE.REVISION, rows: N, t_start: t0, t_end: tEnd,
-                horizon_kind: HOR.kind };
+                horizon_kind: HOR.kind, plans: NPLAN };
     try {
       var cams = {};
       ['uav', 'deck', 'orbit'].forEach(function (m) {
@@ -536,6 +548,18 @@
       }
       renderAt(tMid);
       res.horizon_points = horizonCount;
+      res.horizon = window.deckland.horizon();
+      res.horizon_t_mid = tMid;
+      // The UAV at that time, to compare with the horizon's first sample.
+      var pm = poseAt(UAV, tMid, new Float64Array(6));
+      res.uav_at_mid = [pm[0], pm[1], pm[2]];
+      // Scrubbing to the next planner cycles shows other plans.
+      var shown = {};
+      for (var q = 0; q < 5; ++q) {
+        renderAt(tMid + 0.1 * q);
+        shown[window.deckland.horizon().plan_index] = 1;
+      }
+      res.horizon_plans_seen = Object.keys(shown).length;
       res.wave_deck_correlation = waveDeckCorrelation();
       // One animated frame through the play loop.
       setPlaying(true);
