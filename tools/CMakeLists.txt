@@ -23,3 +23,8 @@ foreach(what plot-run plot-campaign replay)
   set_tests_properties(${name} PROPERTIES FIXTURES_REQUIRED viz_data SKIP_RETURN_CODE 77
                                           TIMEOUT 300)
 endforeach()
+# The comparison figures from a synthetic comparison campaign the test writes itself.
+add_test(NAME viz_plot_comparison
+         COMMAND ${DECKLAND_VIZ_TEST} plot-comparison --deckland $<TARGET_FILE:deckland>
+                 --work ${DECKLAND_VIZ_WORK}-comparison)
+set_tests_properties(viz_plot_comparison PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)

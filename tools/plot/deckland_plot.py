@@ -7,19 +7,23 @@ A run directory (run.json of schema deckland.run.v1 and trace.csv, written by
   run_attitude   roll, pitch, yaw of the UAV minus the deck's during Descent and Flare
                  (Fig. 15d, e)
   run_path       the horizontal path of both vehicles, with the pad at touchdown
-  run_planner    the planner per cycle: QP iterations of every plan (trace.csv) and the
-                 wall-clock solve-time statistics of run.json; per-cycle solve times when
-                 the trace has a solve_time_s column
+  run_planner    the MPC per planner cycle: the wall-clock solve time of every plan
+                 (trace.csv solve_us, measured by the world around the planner's update)
+                 and its QP iterations
 A campaign directory (runs.csv and summary.json of schema deckland.campaign.v1, written
 by `deckland campaign`) gives, per group:
-  campaign_touchdowns_<group>   touchdown points on the pad outline
+  campaign_touchdowns_<group>   touchdown points on the pad outline (runs.csv
+                                touchdown_x_pad_m, touchdown_y_pad_m: pad frame, x forward)
   campaign_histograms_<group>   position, horizontal velocity, roll, pitch and yaw error
                                 histograms, each with its fitted N(mu, sigma^2) (Fig. 11)
 and for all groups:
   campaign_success              runs, touchdowns, successes and failed criteria per group
-and, when the campaign compares several methods on the same setups (Fig. 13-14):
-  comparison_precision          position error and landing duration per setup and method
-  comparison_failures           unsuccessful landings and vertical impact velocity
+and, for a comparison campaign, whose group names are "<setup>/<method>" (split at the
+last '/', e.g. "a0.5-T5/mpc-faa"), per setup and method (Fig. 12-14):
+  comparison_precision          position error boxes and the mean landing duration (Fig. 13)
+  comparison_failures           successful and unsuccessful landings and the mean vertical
+                                impact velocity (Fig. 14)
+  comparison_attitude           roll and pitch error boxes (Fig. 12d, e)
 
 Only Debian's python3-matplotlib and python3-numpy are used (scripts/deps).
 Exit codes: 0 on success, 2 for a directory that is not a run or campaign directory or
@@ -292,34 +296,38 @@ def plot_run(run_dir, out_dir, fmt):
     fig.tight_layout()
     save(fig, out_dir, "run_path", fmt, written)
 
-    # The planner per cycle.
-    fig, ax = plt.subplots(figsize=(9, 4))
-    shade_phases(ax, phase_spans, set())
-    iters = numeric(cols, "mpc_iterations")
+    # The MPC per planner cycle: solve time (trace.csv solve_us, one value per new plan)
+    # and QP iterations.
+    if "solve_us" not in cols:
+        raise InputError(f"{os.path.join(run_dir, 'trace.csv')}: missing column solve_us "
+                         "(a trace of an older deckland: run deckland simulate again)")
+    fig, (ax, axi) = plt.subplots(2, 1, figsize=(9, 5.5), sharex=True,
+                                  gridspec_kw={"height_ratios": (2, 1)})
     planned = np.array([s in ("planned", "fallback") for s in cols["plan_status"]])
-    # A new plan shows as a change of the last plan's iteration count or status; the
-    # trace (50 Hz) holds every 50 Hz plan and every 10 Hz plan.
-    ax.plot(t[planned], iters[planned], ".", ms=2.5, color=UAV_COLOR,
-            label="QP iterations of the last plan (trace.csv)")
-    ax.set_ylabel("QP iterations")
-    ax.set_xlabel("t [s]")
-    ax.grid(alpha=0.3)
-    if "solve_time_s" in cols:
-        ax2 = ax.twinx()
-        st = numeric(cols, "solve_time_s") * 1e3
-        ax2.plot(t, st, ".", ms=2.5, color=DECK_COLOR, label="solve time")
-        ax2.set_ylabel("solve time [ms]")
-    sol = run.get("planner_solve_time_s")
-    if isinstance(sol, dict):
-        text = (f"planner solves: {sol.get('count', '?')}, wall clock per solve: median "
-                f"{1e3 * sol.get('median', math.nan):.2f} ms, p99 "
-                f"{1e3 * sol.get('p99', math.nan):.2f} ms, max "
-                f"{1e3 * sol.get('max', math.nan):.2f} ms")
-        ax.text(0.01, 0.97, text, transform=ax.transAxes, va="top", fontsize=8,
+    solve_ms = numeric(cols, "solve_us") * 1e-3
+    has = np.isfinite(solve_ms)
+    for a in (ax, axi):
+        shade_phases(a, phase_spans, set())
+        mark_touchdown(a, t_td, label=(a is ax))
+        a.grid(alpha=0.3)
+    ax.plot(t[has], solve_ms[has], ".", ms=2.5, color=DECK_COLOR,
+            label=f"solve time of each plan ({int(has.sum())} plans)")
+    if has.any():
+        med = float(np.median(solve_ms[has]))
+        p99 = float(np.percentile(solve_ms[has], 99))
+        ax.axhline(med, color="k", lw=0.8, ls="--", label=f"median {med:.2f} ms")
+        ax.text(0.01, 0.97, f"median {med:.2f} ms, p99 {p99:.2f} ms, max "
+                f"{float(solve_ms[has].max()):.2f} ms (steady_clock around the planner's "
+                "update)", transform=ax.transAxes, va="top", fontsize=8,
                 bbox=dict(facecolor="white", alpha=0.8, lw=0))
-    mark_touchdown(ax, t_td)
-    ax.legend(loc="lower right", fontsize=8)
-    ax.set_title(f"MPC per planner cycle\n{run_title(run)}")
+        ax.set_ylim(0, max(1e-3, float(np.percentile(solve_ms[has], 99.5))) * 1.35)
+    ax.set_ylabel("MPC solve time [ms]")
+    ax.legend(loc="upper right", fontsize=8)
+    iters = numeric(cols, "mpc_iterations")
+    axi.plot(t[planned], iters[planned], ".", ms=2.5, color=UAV_COLOR)
+    axi.set_ylabel("QP iterations")
+    axi.set_xlabel("t [s]")
+    ax.set_title(f"MPC solve time per planner cycle\n{run_title(run)}")
     fig.tight_layout()
     save(fig, out_dir, "run_planner", fmt, written)
     return written
@@ -342,6 +350,10 @@ RUNS_REQUIRED = [
     "position_error_m", "horizontal_velocity_error_mps", "vertical_impact_velocity_mps",
     "roll_error_deg", "pitch_error_deg", "yaw_error_deg", "landing_duration_s",
 ]
+
+# The touchdown point in the pad frame (x forward, y left) [m]; absent in a runs.csv of an
+# older deckland.
+TOUCHDOWN_XY = ("touchdown_x_pad_m", "touchdown_y_pad_m")
 
 HISTOGRAMS = [
     ("position_error_m", "position error [m]"),
@@ -372,6 +384,7 @@ class Campaign:
     def __init__(self, cdir):
         self.summary = read_json(os.path.join(cdir, "summary.json"), CAMPAIGN_SCHEMA)
         self.cols = read_csv(os.path.join(cdir, "runs.csv"), RUNS_REQUIRED)
+        self.has_touchdown_xy = all(k in self.cols for k in TOUCHDOWN_XY)
         self.name = self.summary.get("campaign", "campaign")
         crit = self.summary.get("success_criteria") or {}
         self.pad_l = float(crit.get("pad_length_m", 2.5))
@@ -406,38 +419,15 @@ def plot_touchdowns(c, group, method, idx, out_dir, fmt, written):
                                c.pad_l - 2 * c.pad_margin, c.pad_w - 2 * c.pad_margin,
                                fill=False, edgecolor="k", ls=":", lw=1.0,
                                label="success margin"))
-    pad_xy = None
-    for xn, yn in (("touchdown_x_pad_m", "touchdown_y_pad_m"), ("pad_x_m", "pad_y_m")):
-        if xn in c.cols and yn in c.cols:
-            pad_xy = (xn, yn)
-            break
-    success = np.array([c.cols["success"][i] == "1" for i in idx
-                        if c.cols["touchdown"][i] == "1"], dtype=bool)
-    if pad_xy is not None:
-        x = c.values(idx, pad_xy[0])
-        y = c.values(idx, pad_xy[1])
-        ax.plot(x[success], y[success], "o", ms=4, color=UAV_COLOR, label="success")
-        ax.plot(x[~success], y[~success], "x", ms=6, color=DECK_COLOR, label="failed")
-        note = None
-    else:
-        # runs.csv gives the distance from the pad centre but not its direction: draw
-        # every run's distance as a circle (the touchdown lies somewhere on it).
-        r = c.values(idx, "position_error_m")
-        th = np.linspace(0, 2 * np.pi, 181)
-        first = True
-        for ri, ok in zip(r, success):
-            if not math.isfinite(ri):
-                continue
-            ax.plot(ri * np.cos(th), ri * np.sin(th), lw=0.6, alpha=0.35,
-                    color=UAV_COLOR if ok else DECK_COLOR,
-                    label="distance of a touchdown" if first else None)
-            first = False
-        if len(r[np.isfinite(r)]) > 0:
-            q95 = float(np.percentile(r[np.isfinite(r)], 95))
-            ax.plot(q95 * np.cos(th), q95 * np.sin(th), color="k", lw=1.5, ls="--",
-                    label=f"95 % of touchdowns within {q95:.2f} m")
-        note = ("runs.csv has no pad-frame touchdown x, y: each circle is one "
-                "touchdown's distance from the pad centre")
+    td = [i for i in idx if c.cols["touchdown"][i] == "1"]
+    success = np.array([c.cols["success"][i] == "1" for i in td], dtype=bool)
+    x = np.array([to_float(c.cols["touchdown_x_pad_m"][i]) for i in td], dtype=float)
+    y = np.array([to_float(c.cols["touchdown_y_pad_m"][i]) for i in td], dtype=float)
+    ax.plot(x[success], y[success], "o", ms=4, color=UAV_COLOR, label="success")
+    ax.plot(x[~success], y[~success], "x", ms=6, color=DECK_COLOR, label="failed")
+    if len(td) > 0 and np.isfinite(x).any():
+        mx, my = float(np.nanmean(x)), float(np.nanmean(y))
+        ax.plot(mx, my, "D", ms=6, mfc="none", mec="k", label=f"mean ({mx:+.2f}, {my:+.2f}) m")
     ax.plot(0, 0, "+", color="k", ms=12)
     ax.set_aspect("equal")
     lim = max(c.pad_l, c.pad_w) * 0.5 + 0.4
@@ -448,8 +438,6 @@ def plot_touchdowns(c, group, method, idx, out_dir, fmt, written):
     n_td = len(success)
     ax.set_title(f"Touchdowns on the pad: {group} ({method})\n"
                  f"{n_td} touchdowns of {len(idx)} runs, {int(success.sum())} successes")
-    if note:
-        ax.text(0.5, -0.16, note, transform=ax.transAxes, ha="center", fontsize=7, wrap=True)
     ax.legend(fontsize=7, loc="upper right")
     fig.tight_layout()
     save(fig, out_dir, f"campaign_touchdowns_{safe_name(group)}", fmt, written)
@@ -522,107 +510,165 @@ def plot_success(c, out_dir, fmt, written):
     save(fig, out_dir, "campaign_success", fmt, written)
 
 
-def setup_of(group, method):
-    """The setup a group belongs to: its name without a trailing method tag."""
-    for sep in ("/", ":", "-", "_", " "):
-        suffix = f"{sep}{method}"
-        if method and group.endswith(suffix) and len(group) > len(suffix):
-            return group[: -len(suffix)]
-    return group
+def split_comparison_group(name):
+    """(setup, method) of a comparison group "<setup>/<method>" (split at the last '/')."""
+    setup, _, method = name.rpartition("/")
+    return setup, method
+
+
+def is_comparison(c):
+    return any("/" in g for g, _ in c.groups)
+
+
+METHOD_COLORS = {"mpc-faa": "#3d85c6", "mpc-nofaa": "#e69138", "mpc-no-faa": "#e69138",
+                 "mpc-ne": "#6aa84f"}
+PALETTE = ["#a64d79", "#999999", "#45818e", "#bf9000"]
 
 
 def plot_comparison(c, out_dir, fmt, written):
-    setups, methods = [], []
+    setups, methods, cells = [], [], {}
     for g, m in c.groups:
-        s = setup_of(g, m)
+        if "/" not in g:
+            continue  # a group outside the comparison
+        s, meth = split_comparison_group(g)
         if s not in setups:
             setups.append(s)
-        if m not in methods:
-            methods.append(m)
-    cells = {}
-    for g, m in c.groups:
-        cells.setdefault((setup_of(g, m), m), []).extend(c.rows(g, m))
-    palette = ["#3d85c6", "#e69138", "#6aa84f", "#a64d79", "#999999"]
+        if meth not in methods:
+            methods.append(meth)
+        cells.setdefault((s, meth), []).extend(c.rows(g, m))
+    colors = {}
+    for k, m in enumerate(methods):
+        colors[m] = METHOD_COLORS.get(m, PALETTE[k % len(PALETTE)])
     n_m = len(methods)
     width = 0.8 / n_m
     x = np.arange(len(setups))
 
+    def pos(j, k):
+        return j - 0.4 + width * (k + 0.5)
+
+    def axis_setups(ax, ylabel):
+        ax.set_xticks(x)
+        ax.set_xticklabels(setups, rotation=20, ha="right", fontsize=8)
+        ax.set_ylabel(ylabel)
+        ax.grid(axis="y", alpha=0.3)
+        ax.set_xlim(-0.6, len(setups) - 0.4)
+
+    def legend(ax, extra=()):
+        handles = [Rectangle((0, 0), 1, 1, color=colors[m]) for m in methods]
+        labels = list(methods)
+        for h, lab in extra:
+            handles.append(h)
+            labels.append(lab)
+        ax.legend(handles, labels, fontsize=8, ncol=min(4, len(labels)))
+
     def boxes(ax, metric, label):
+        """Distribution over the touchdowns of every (setup, method)."""
         for k, m in enumerate(methods):
-            data, pos = [], []
+            data, where = [], []
             for j, s in enumerate(setups):
-                idx = cells.get((s, m))
-                if not idx:
-                    continue
-                v = c.values(idx, metric)
+                v = c.values(cells.get((s, m), []), metric)
                 v = v[np.isfinite(v)]
                 if len(v) == 0:
                     continue
                 data.append(v)
-                pos.append(j - 0.4 + width * (k + 0.5))
+                where.append(pos(j, k))
             if data:
-                bp = ax.boxplot(data, positions=pos, widths=width * 0.85, patch_artist=True,
+                bp = ax.boxplot(data, positions=where, widths=width * 0.8, patch_artist=True,
                                 manage_ticks=False, showfliers=True,
-                                flierprops=dict(markersize=2))
+                                medianprops=dict(color="k"), flierprops=dict(markersize=2))
                 for patch in bp["boxes"]:
-                    patch.set_facecolor(palette[k % len(palette)])
-                    patch.set_alpha(0.75)
-            ax.plot([], [], "s", color=palette[k % len(palette)], label=m)
-        ax.set_xticks(x)
-        ax.set_xticklabels(setups, rotation=20, ha="right", fontsize=8)
-        ax.set_ylabel(label)
-        ax.grid(axis="y", alpha=0.3)
-        ax.legend(fontsize=8)
+                    patch.set_facecolor(colors[m])
+                    patch.set_alpha(0.8)
+        axis_setups(ax, label)
+        legend(ax)
 
-    # Fig. 13: precision and landing duration per setup.
-    fig, axes = plt.subplots(2, 1, figsize=(max(7, 1.2 * len(setups) * n_m + 3), 7))
+    def mean_bars(ax, metric, label):
+        """Mean and sample standard deviation over the touchdowns."""
+        for k, m in enumerate(methods):
+            for j, s in enumerate(setups):
+                v = c.values(cells.get((s, m), []), metric)
+                v = v[np.isfinite(v)]
+                if len(v) == 0:
+                    ax.text(pos(j, k), 0, "n/a", ha="center", va="bottom", fontsize=7)
+                    continue
+                sd = float(np.std(v, ddof=1)) if len(v) > 1 else 0.0
+                b = ax.bar(pos(j, k), float(np.mean(v)), width * 0.9, yerr=sd, capsize=3,
+                           color=colors[m], ecolor="0.25")
+                ax.bar_label(b, fmt="%.2f", fontsize=7, padding=2)
+        axis_setups(ax, label)
+        legend(ax)
+
+    runs_per = sorted({len(v) for v in cells.values()})
+    per = f", {runs_per[0]} runs per setup and method" if len(runs_per) == 1 else ""
+    height = 7.5
+    fig_w = max(7.5, 0.9 * len(setups) * n_m + 3)
+
+    # Fig. 13: landing precision and landing duration.
+    fig, axes = plt.subplots(2, 1, figsize=(fig_w, height))
     boxes(axes[0], "position_error_m", "position error [m]")
     axes[0].set_title("Touchdown distance from the pad centre")
-    boxes(axes[1], "landing_duration_s", "landing duration [s]")
-    axes[1].set_title("Landing manoeuvre duration")
-    fig.suptitle(f"{c.name}: per setup and method")
+    mean_bars(axes[1], "landing_duration_s", "landing duration [s]")
+    axes[1].set_title("Mean landing manoeuvre duration (error bar: sample std)")
+    fig.suptitle(f"{c.name}: precision and duration per setup and method{per}")
     fig.tight_layout()
     save(fig, out_dir, "comparison_precision", fmt, written)
 
-    # Fig. 14: unsuccessful landings and touchdown velocity per setup.
-    fig, axes = plt.subplots(2, 1, figsize=(max(7, 1.2 * len(setups) * n_m + 3), 7))
+    # Fig. 14: unsuccessful landings and touchdown velocity.
+    fig, axes = plt.subplots(2, 1, figsize=(fig_w, height))
     ax = axes[0]
     for k, m in enumerate(methods):
-        fails, pos = [], []
         for j, s in enumerate(setups):
-            idx = cells.get((s, m))
+            idx = cells.get((s, m), [])
             if not idx:
                 continue
-            fails.append(sum(c.cols["success"][i] != "1" for i in idx))
-            pos.append(j - 0.4 + width * (k + 0.5))
-        bars = ax.bar(pos, fails, width * 0.9, color=palette[k % len(palette)], label=m)
-        ax.bar_label(bars, fontsize=8)
-    ax.set_xticks(x)
-    ax.set_xticklabels(setups, rotation=20, ha="right", fontsize=8)
-    ax.set_ylabel("unsuccessful landings")
-    runs_per = sorted({len(v) for v in cells.values()})
-    per = f" of {runs_per[0]} runs" if len(runs_per) == 1 else ""
-    ax.set_title(f"Unsuccessful landings{per}")
-    ax.grid(axis="y", alpha=0.3)
-    ax.legend(fontsize=8)
-    boxes(axes[1], "vertical_impact_velocity_mps", "vertical impact velocity [m/s]")
-    axes[1].set_title("Touchdown velocity along the pad normal")
-    fig.suptitle(f"{c.name}: per setup and method")
+            ok = sum(c.cols["success"][i] == "1" for i in idx)
+            bad = len(idx) - ok
+            ax.bar(pos(j, k), ok, width * 0.9, color=colors[m], alpha=0.45)
+            b = ax.bar(pos(j, k), bad, width * 0.9, bottom=ok, color=colors[m], hatch="///",
+                       edgecolor="k", lw=0.6)
+            ax.text(pos(j, k), len(idx), f"{bad}", ha="center", va="bottom", fontsize=7,
+                    fontweight="bold" if bad else None)
+    axis_setups(ax, "runs")
+    legend(ax, [(Rectangle((0, 0), 1, 1, fc="0.8", alpha=0.45), "successful"),
+                (Rectangle((0, 0), 1, 1, fc="0.8", hatch="///", ec="k"),
+                 "unsuccessful (number on top)")])
+    ax.set_title("Successful and unsuccessful landings")
+    ax.set_ylim(0, max([len(v) for v in cells.values()] + [1]) * 1.3)
+    mean_bars(axes[1], "vertical_impact_velocity_mps", "vertical impact velocity [m/s]")
+    axes[1].set_title("Mean touchdown velocity along the pad normal (error bar: sample std)")
+    fig.suptitle(f"{c.name}: failures and impact velocity per setup and method{per}")
     fig.tight_layout()
     save(fig, out_dir, "comparison_failures", fmt, written)
+
+    # Fig. 12d, e: attitude synchronisation.
+    fig, axes = plt.subplots(2, 1, figsize=(fig_w, height))
+    boxes(axes[0], "roll_error_deg", "roll error [deg]")
+    axes[0].set_title("Roll of the UAV minus the deck at touchdown")
+    boxes(axes[1], "pitch_error_deg", "pitch error [deg]")
+    axes[1].set_title("Pitch of the UAV minus the deck at touchdown")
+    for a in axes:
+        a.axhline(0.0, color="0.4", lw=0.6)
+    fig.suptitle(f"{c.name}: attitude errors per setup and method{per}")
+    fig.tight_layout()
+    save(fig, out_dir, "comparison_attitude", fmt, written)
 
 
 def plot_campaign(cdir, out_dir, fmt):
     c = Campaign(cdir)
     written = []
+    if not c.has_touchdown_xy:
+        print(f"warning: {os.path.join(cdir, 'runs.csv')} has no touchdown_x_pad_m, "
+              "touchdown_y_pad_m (an older deckland): no touchdown figures; run the "
+              "campaign again for them", file=sys.stderr)
     for g, m in c.groups:
         idx = c.rows(g, m)
         if not idx:
             continue
-        plot_touchdowns(c, g, m, idx, out_dir, fmt, written)
+        if c.has_touchdown_xy:
+            plot_touchdowns(c, g, m, idx, out_dir, fmt, written)
         plot_histograms(c, g, m, idx, out_dir, fmt, written)
     plot_success(c, out_dir, fmt, written)
-    if len({m for _, m in c.groups}) > 1:
+    if is_comparison(c):
         plot_comparison(c, out_dir, fmt, written)
     return written
 

@@ -5,6 +5,9 @@
                                                    campaign, made by the built binary
   viz_test.py plot-run      --deckland BIN --work DIR
   viz_test.py plot-campaign --deckland BIN --work DIR
+  viz_test.py plot-comparison --deckland BIN --work DIR   a synthetic comparison campaign
+                                                          (runs.csv, summary.json) written
+                                                          here, 2 setups x 3 methods
   viz_test.py replay        --deckland BIN --work DIR   the page in headless Chromium
 
 Exit codes: 0 pass, 1 fail, 77 skip (ctest SKIP_RETURN_CODE) when a tool is genuinely
@@ -14,7 +17,9 @@ which the plot tests need anyway.
 """
 
 import argparse
+import csv
 import json
+import math
 import os
 import re
 import shutil
@@ -40,20 +45,23 @@ sea: {amplitude_m: 0.17, period_s: 3.5}
 usv: {mode: drift, current_mps: [0.3, 0.1]}
 """
 
-# Two methods on one setup: the comparison figures (Fig. 13-14) are drawn too.
+# Two methods on one setup, named "<setup>/<method>": the comparison figures (Fig. 12-14)
+# are drawn too.
 CAMPAIGN = """\
 name: viz-test-campaign
 description: deckland plot test, 2 methods x 2 runs on one setup
 seed: 5
 runs: 2
 groups:
-  - name: slight-mpc-faa
+  - name: slight/mpc-faa
     scenario: scenario.yaml
     set: {method: mpc-faa}
-  - name: slight-mpc-no-faa
+  - name: slight/mpc-nofaa
     scenario: scenario.yaml
     set: {method: mpc-no-faa}
 """
+
+COMPARISON_FIGURES = ("comparison_precision", "comparison_failures", "comparison_attitude")
 
 
 class Failure(Exception):
@@ -108,7 +116,8 @@ def fixture(args):
          os.path.join(work, "run")])
     run([args.deckland, "campaign", os.path.join(work, "campaign.yaml"), "--out",
          os.path.join(work, "campaign"), "--jobs", "2", "--quiet"])
-    for p in ("run/run.json", "run/trace.csv", "campaign/runs.csv", "campaign/summary.json"):
+    for p in ("run/run.json", "run/trace.csv", "run/plan.csv", "campaign/runs.csv",
+              "campaign/summary.json"):
         check(os.path.getsize(os.path.join(work, p)) > 0, f"the fixture wrote {p}")
 
 
@@ -155,6 +164,13 @@ def plot_run(args):
     run([args.deckland, "plot", run_dir, "--out", out])
     for name in ("run_position", "run_attitude", "run_path", "run_planner"):
         check_figure(os.path.join(out, name + ".png"))
+    # The solve-time panel has real per-cycle values: trace.csv solve_us on planning rows.
+    with open(os.path.join(run_dir, "trace.csv")) as f:
+        rows = list(csv.DictReader(f))
+    planned = [r for r in rows if r["plan_status"] in ("planned", "fallback")]
+    finite = [float(r["solve_us"]) for r in planned if math.isfinite(float(r["solve_us"]))]
+    check(planned and len(finite) == len(planned) and min(finite) > 0,
+          f"solve_us is finite and positive on all {len(planned)} planning rows")
     svg = os.path.join(args.work, "figures-run-svg")
     shutil.rmtree(svg, ignore_errors=True)
     run([args.deckland, "plot", run_dir, "--out", svg, "--format", "svg"])
@@ -177,8 +193,124 @@ def plot_campaign(args):
         safe = re.sub(r"[^A-Za-z0-9_.-]+", "_", g["name"])
         check_figure(os.path.join(out, f"campaign_histograms_{safe}.png"))
         check_figure(os.path.join(out, f"campaign_touchdowns_{safe}.png"))
-    for name in ("campaign_success", "comparison_precision", "comparison_failures"):
+    for name in ("campaign_success",) + COMPARISON_FIGURES:
         check_figure(os.path.join(out, name + ".png"))
+    # The touchdown points are runs.csv's pad-frame columns.
+    with open(os.path.join(cdir, "runs.csv")) as f:
+        rows = list(csv.DictReader(f))
+    for r in rows:
+        if r["touchdown"] == "1":
+            x, y = float(r["touchdown_x_pad_m"]), float(r["touchdown_y_pad_m"])
+            check(abs(math.hypot(x, y) - float(r["position_error_m"])) < 1e-4,
+                  f"run {r['group']} #{r['run_index']}: touchdown ({x:.3f}, {y:.3f}) m in the "
+                  f"pad frame is {r['position_error_m']} m from the centre")
+
+
+# ----------------------------------------------------------------------------- comparison
+
+METHODS = ("mpc-faa", "mpc-nofaa", "mpc-ne")
+SETUPS = ("a0.5-T5", "a0.8-T6")
+RUNS_HEADER = ("group,method,group_index,run_index,seed,touchdown,success,outcome,"
+               "position_error_m,horizontal_velocity_error_mps,vertical_impact_velocity_mps,"
+               "roll_error_deg,pitch_error_deg,yaw_error_deg,landing_duration_s,total_time_s,"
+               "aborted_landings,touchdown_x_pad_m,touchdown_y_pad_m")
+
+
+def write_comparison(cdir, runs=8, old_format=False):
+    """A comparison campaign as `deckland campaign` writes it: groups "<setup>/<method>"."""
+    import random
+
+    rng = random.Random(17)
+    os.makedirs(cdir, exist_ok=True)
+    header = RUNS_HEADER.split(",")
+    if old_format:
+        header = header[:-2]
+    lines = [",".join(header)]
+    groups = []
+    gi = 0
+    for s in SETUPS:
+        for mi, m in enumerate(METHODS):
+            name = f"{s}/{m}"
+            groups.append({"name": name, "method": m.replace("nofaa", "no-faa"), "runs": runs})
+            for i in range(runs):
+                fail = (i + mi) % 5 == 0
+                touchdown = not (mi == 2 and i == runs - 1)
+                if touchdown:
+                    x, y = rng.gauss(0.1 * mi, 0.2), rng.gauss(0.0, 0.15)
+                    vals = [math.hypot(x, y), abs(rng.gauss(0.3, 0.1)),
+                            abs(rng.gauss(0.5 + 0.3 * mi, 0.15)), rng.gauss(0, 2 + mi),
+                            rng.gauss(0, 2 + 2 * mi), rng.gauss(0, 3), rng.uniform(8, 20 + 5 * mi),
+                            rng.uniform(30, 60), 0, x, y]
+                else:
+                    vals = [math.nan] * 7 + [90.0, 1, math.nan, math.nan]
+                outcome = "success" if touchdown and not fail else (
+                    "impact_too_fast" if touchdown else "time_limit")
+                vals = vals[:len(header) - 8]
+                fields = [name, groups[-1]["method"], gi, i, 1000 * gi + i,
+                          int(touchdown), int(touchdown and not fail), outcome]
+                fields += ["nan" if isinstance(v, float) and math.isnan(v) else repr(v)
+                           for v in vals]
+                lines.append(",".join(str(f) for f in fields))
+            gi += 1
+    with open(os.path.join(cdir, "runs.csv"), "w") as f:
+        f.write("\n".join(lines) + "\n")
+    summary = {"schema": "deckland.campaign.v1", "campaign": "synthetic-comparison", "seed": 1,
+               "runs": runs * len(groups), "wall_s": 0.0,
+               "success_criteria": {"pad_length_m": 2.5, "pad_width_m": 1.7},
+               "groups": groups}
+    with open(os.path.join(cdir, "summary.json"), "w") as f:
+        json.dump(summary, f)
+
+
+def plot_comparison(args):
+    need_matplotlib()
+    cdir = os.path.join(args.work, "comparison")
+    shutil.rmtree(cdir, ignore_errors=True)
+    write_comparison(cdir)
+    out = os.path.join(args.work, "figures-comparison")
+    shutil.rmtree(out, ignore_errors=True)
+    run([args.deckland, "plot", cdir, "--out", out])
+    for name in COMPARISON_FIGURES:
+        check_figure(os.path.join(out, name + ".png"))
+    svg = os.path.join(args.work, "figures-comparison-svg")
+    shutil.rmtree(svg, ignore_errors=True)
+    run([args.deckland, "plot", cdir, "--out", svg, "--format", "svg"])
+    for name in COMPARISON_FIGURES:
+        check_figure(os.path.join(svg, name + ".svg"))
+    # Without '/' in the group names it is not a comparison: no comparison figures.
+    plain = os.path.join(args.work, "comparison-plain")
+    shutil.rmtree(plain, ignore_errors=True)
+    write_comparison(plain)
+    with open(os.path.join(plain, "summary.json")) as f:
+        summary = json.load(f)
+    for g in summary["groups"]:
+        g["name"] = g["name"].replace("/", "-")
+    with open(os.path.join(plain, "summary.json"), "w") as f:
+        json.dump(summary, f)
+    with open(os.path.join(plain, "runs.csv")) as f:
+        text = f.read()
+    with open(os.path.join(plain, "runs.csv"), "w") as f:
+        f.write(re.sub(r"^([^,\n]*)/", r"\1-", text, flags=re.M))
+    out_plain = os.path.join(args.work, "figures-comparison-plain")
+    shutil.rmtree(out_plain, ignore_errors=True)
+    run([args.deckland, "plot", plain, "--out", out_plain])
+    names = sorted(os.listdir(out_plain))
+    check(not any(n.startswith("comparison_") for n in names),
+          f"a campaign without '<setup>/<method>' groups has no comparison figure ({len(names)} "
+          "figures)")
+    # A runs.csv of an older deckland (no touchdown_x_pad_m, touchdown_y_pad_m): no
+    # touchdown figures and a warning, the rest is drawn.
+    old = os.path.join(args.work, "comparison-old")
+    shutil.rmtree(old, ignore_errors=True)
+    write_comparison(old, old_format=True)
+    out_old = os.path.join(args.work, "figures-comparison-old")
+    shutil.rmtree(out_old, ignore_errors=True)
+    p = run([args.deckland, "plot", old, "--out", out_old])
+    names = sorted(os.listdir(out_old))
+    check("touchdown_x_pad_m" in p.stderr and
+          not any(n.startswith("campaign_touchdowns_") for n in names) and
+          "comparison_precision.png" in names,
+          "an older runs.csv: a warning, no touchdown figure, the comparison figures")
 
 
 # ----------------------------------------------------------------------------- replay
@@ -264,7 +396,17 @@ def replay(args):
     if isinstance(metrics.get("position_error_m"), (int, float)):
         shown = f"{metrics['position_error_m']:.3f} m"
         check(shown in text, f"the page shows the run's position error {shown}")
-    check(res["horizon_points"] >= 2, f"the horizon has {res['horizon_points']} points")
+    hor = res["horizon"]
+    check(hor["in_scene"], "the planned-horizon line object is in the scene")
+    check(res["plans"] > 0, f"the page holds {res['plans']} plans of plan.csv")
+    check(res["horizon_points"] == 20, f"the planned horizon shows {res['horizon_points']} points")
+    check(hor["plan_t"] is not None and 0 <= res["horizon_t_mid"] - hor["plan_t"] <= 0.1,
+          f"the horizon is the last plan before t = {res['horizon_t_mid']:.2f} s "
+          f"(planned at {hor['plan_t']})")
+    gap = math.dist(hor["first"], res["uav_at_mid"])
+    check(gap < 1.0, f"the horizon starts at the UAV ({gap:.2f} m away)")
+    check(res["horizon_plans_seen"] >= 3,
+          f"scrubbing over 0.4 s shows {res['horizon_plans_seen']} different plans")
     corr = res["wave_deck_correlation"]
     check(corr is not None and corr > 0.5,
           f"the boat's recorded heave follows the page's sea at the pad (correlation {corr})")
@@ -288,13 +430,14 @@ def replay(args):
 
 def main():
     ap = argparse.ArgumentParser()
-    ap.add_argument("what", choices=("fixture", "plot-run", "plot-campaign", "replay"))
+    ap.add_argument("what", choices=("fixture", "plot-run", "plot-campaign", "plot-comparison",
+                                     "replay"))
     ap.add_argument("--deckland", required=True)
     ap.add_argument("--work", required=True)
     args = ap.parse_args()
     try:
         {"fixture": fixture, "plot-run": plot_run, "plot-campaign": plot_campaign,
-         "replay": replay}[args.what](args)
+         "plot-comparison": plot_comparison, "replay": replay}[args.what](args)
     except Skip as e:
         print(f"SKIP: {e}")
         return SKIP
