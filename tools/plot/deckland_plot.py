@@ -584,6 +584,7 @@ def plot_comparison(c, out_dir, fmt, written):
 
     def mean_bars(ax, metric, label):
         """Mean and sample standard deviation over the touchdowns."""
+        top = 0.0
         for k, m in enumerate(methods):
             for j, s in enumerate(setups):
                 v = c.values(cells.get((s, m), []), metric)
@@ -591,11 +592,16 @@ def plot_comparison(c, out_dir, fmt, written):
                 if len(v) == 0:
                     ax.text(pos(j, k), 0, "n/a", ha="center", va="bottom", fontsize=7)
                     continue
+                mean = float(np.mean(v))
                 sd = float(np.std(v, ddof=1)) if len(v) > 1 else 0.0
-                b = ax.bar(pos(j, k), float(np.mean(v)), width * 0.9, yerr=sd, capsize=3,
-                           color=colors[m], ecolor="0.25")
-                ax.bar_label(b, fmt="%.2f", fontsize=7, padding=2)
+                ax.bar(pos(j, k), mean, width * 0.9, yerr=sd, capsize=3, color=colors[m],
+                       ecolor="0.25")
+                ax.text(pos(j, k), max(mean, mean + sd), f"{mean:.2f}\n", ha="center",
+                        va="bottom", fontsize=7, linespacing=0.9)
+                top = max(top, mean + sd, mean)
         axis_setups(ax, label)
+        if top > 0:
+            ax.set_ylim(0, top * 1.35)
         legend(ax)
 
     runs_per = sorted({len(v) for v in cells.values()})
