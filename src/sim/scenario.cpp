@@ -13,7 +13,9 @@ std::string_view to_string(Method m) {
     case Method::kMpcFaa:
       return "mpc-faa";
     case Method::kMpcNoFaa:
-      return "mpc-no-faa";
+      return "mpc-nofaa";
+    case Method::kMpcNe:
+      return "mpc-ne";
   }
   return "unknown";
 }
@@ -113,6 +115,13 @@ void Scenario::validate() const {
           "at least planner.follow_rate_hz", rates.mission_hz);
   require(std::isfinite(time_limit_s) && time_limit_s > 0.0, "time_limit_s", "a positive time",
           time_limit_s);
+  if (method == Method::kMpcNe && start_phase != StartPhase::kFollow) {
+    throw std::invalid_argument(
+        "Scenario.start_phase: method mpc-ne needs start_phase follow (MPC-NE sees the boat "
+        "only through the AprilTag and cannot approach it, paper 5.6)");
+  }
+  mpc_ne.deck.validate();
+  mpc_ne.planner.validate();
   require(std::isfinite(usv_history_s) && usv_history_s >= 0.0, "usv_history_s", "a time >= 0",
           usv_history_s);
   require(std::isfinite(settle_after_landed_s) && settle_after_landed_s >= 0.0,

@@ -11,6 +11,7 @@
 #include "deckland/math/rotation.hpp"
 #include "deckland/mission/feasibility.hpp"
 #include "deckland/sensing/comm_link.hpp"
+#include "deckland/sim/mpc_ne_pilot.hpp"
 #include "deckland/sim/world_surfaces.hpp"
 
 namespace deckland::sim {
@@ -133,6 +134,9 @@ planner::PlannerParams planner_params(const Scenario& s) {
     case Method::kMpcNoFaa:
       p.faa = false;
       break;
+    case Method::kMpcNe:  // our planner idles; MpcNePilot plans (mpc_ne_pilot.hpp)
+      p.faa = true;
+      break;
   }
   return p;
 }
@@ -205,6 +209,7 @@ struct World::Impl {
   mission::TouchdownDetector detector;
   planner::TrajectoryGenerator planner;
   control::FlightController controller;
+  std::unique_ptr<MpcNePilot> ne;  ///< Method::kMpcNe only (mpc_ne_pilot.hpp)
   double t_last_link = kNaN;
   double t_last_visual = kNaN;
   mission::State state = mission::State::kIdle;
@@ -260,6 +265,7 @@ struct World::Impl {
         detector(touchdown_params(s)),
         planner(planner_params(s), s.mpc, s.uav),
         controller(controller_params(s)),
+        ne(s.method == Method::kMpcNe ? std::make_unique<MpcNePilot>(s) : nullptr),
         uav(flight_params(s), stream_seed(sd, kFlight)),
         surfaces(waves, s.usv) {
     feasibility.validate();
@@ -427,6 +433,21 @@ struct World::Impl {
   // --- estimation ------------------------------------------------------------------------
   /// Delivers every measurement that has arrived by t_now and advances the estimator.
   void feed_estimator(double t_now) {
+    if (ne) {  // MPC-NE: AprilTag only; the link and UVDAR messages are dropped.
+      while (gnss_q.pop(t_now).has_value()) {
+      }
+      while (imu_q.pop(t_now).has_value()) {
+      }
+      while (uvdar_q.pop(t_now).has_value()) {
+      }
+      while (const auto m = tag_q.pop(t_now)) {
+        if (ne->add(*m)) {
+          t_last_visual = m->t_arrival;
+          ++result.counters.apriltag_valid;
+        }
+      }
+      return;
+    }
     while (const auto m = gnss_q.pop(t_now)) {
       t_last_link = m->t_arrival;
       count_add(est.add(*m));
@@ -460,6 +481,10 @@ struct World::Impl {
 
   /// The estimator's prediction as the planner's DeckPrediction (k = 0..N at 0.1 s).
   void update_prediction(double t_now) {
+    if (ne) {  // MPC-NE's own prediction
+      ne->predict(t_now, deck_pred);
+      return;
+    }
     deck_pred.valid = false;
     if (!predictor.predict(est, t_now, pad_pred) || !pad_pred.valid) return;
     deck_pred.t0_s = pad_pred.t0;
@@ -591,6 +616,7 @@ struct World::Impl {
       in.prediction_feasible = prediction_feasible();
     }
     in.touchdown_detected = detector.touchdown();
+    if (ne) ne->adapt_mission_input(t, in);  // MPC-NE's guard inputs
     const mission::MissionOutput out = msm.update(in);
     if (out.transitioned) on_transition(out.event);
     state = msm.state();
@@ -600,6 +626,13 @@ struct World::Impl {
     planner::UavPlanState ps;
     ps.t_s = t;
     ps.x = x;
+    if (ne) {  // MPC-NE plans from the odometry (its own model state)
+      const bool ne_due = ne->due(t, state);
+      if (ne_due && sink) sink->plan_begin(t);
+      ne->plan(ps, state, deck_pred, controller, result.counters, last_plan);
+      if (ne_due && sink) sink->plan_end(t, planner.last());
+      return;
+    }
     plan_initial_state(t, ps.x);
     const bool due = planner.due(t, state);
     if (due && sink) sink->plan_begin(t);
@@ -807,6 +840,11 @@ struct World::Impl {
       c.estimator_accepted += static_cast<long>(cc.accepted);
     }
     c.wave_identifications = est.identifications();
+    if (ne) {
+      c.wave_identifications = ne->estimator().fft_count();
+      c.estimator_accepted = ne->tags_used();
+      c.estimator_add_rejected = ne->tags_rejected();
+    }
     c.link_sent = static_cast<long>(link.sent());
     c.link_lost = static_cast<long>(link.lost());
     c.queue_overflows =
@@ -870,6 +908,10 @@ struct World::Impl {
     row.mpc_status = plan.mpc.status;
     row.mpc_iterations = plan.mpc.iterations;
     row.d_to_deck_m = plan.d_to_deck_m;
+    if (ne) {
+      row.plan_status = ne->planner().last().status;
+      row.d_to_deck_m = ne->planner().last().feet_height_above_deck_m;
+    }
     row.thrust_cmd_n = rotor_cmd.armed ? controller.command().allocation.achieved.thrust_n : 0.0;
     row.feet_in_contact = uav.contact().feet_in_contact;
     row.t_last_visual_s = t_last_visual;

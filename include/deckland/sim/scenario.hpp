@@ -20,6 +20,8 @@
 #include <string>
 #include <string_view>
 
+#include "deckland/baseline/mpc_ne_deck_estimator.hpp"
+#include "deckland/baseline/mpc_ne_planner.hpp"
 #include "deckland/control/flight_controller.hpp"
 #include "deckland/estimation/usv_estimator.hpp"
 #include "deckland/mission/feasibility.hpp"
@@ -43,13 +45,25 @@
 namespace deckland::sim {
 
 /// The trajectory-generation method under test. The world selects the planner in one
-/// place (world.cpp, make_planner); MPC-NE (issue 5) will be added there.
+/// place (world.cpp, planner_params); MPC-NE runs through sim::MpcNePilot
+/// (sim/mpc_ne_pilot.hpp, which documents how it maps onto the mission states).
 enum class Method : std::uint8_t {
   kMpcFaa,    ///< the paper's MPC with flare attitude alignment (§4.1, eq. 25)
   kMpcNoFaa,  ///< the same MPC with the FAA terms removed (Fig. 8 ablation)
+  kMpcNe,     ///< the MPC-NE baseline (Gupta et al. RA-L 2023, §5.6): AprilTag only
 };
-/// "mpc-faa", "mpc-no-faa".
+/// "mpc-faa", "mpc-nofaa", "mpc-ne" (scenario files also accept "mpc-no-faa").
 std::string_view to_string(Method m);
+
+/// Parameters of the MPC-NE baseline (Method::kMpcNe). The world overwrites the fields it
+/// shares with our method so that the two differ in the method only: planner.tracking_altitude_m
+/// (mission h_t), planner.follow_rate_hz (planner follow rate), planner.landing_gear_height_m
+/// (uav) and planner.touchdown_press_m (planner flare_floor_m). Everything else keeps the
+/// baseline/ defaults (the published FFT and KF values, documented there).
+struct MpcNeParams {
+  baseline::MpcNeDeckParams deck{};
+  baseline::MpcNePlannerParams planner{};
+};
 
 /// Where the mission starts.
 enum class StartPhase : std::uint8_t {
@@ -206,6 +220,7 @@ struct Scenario {
   planner::PlannerParams planner{};  ///< landing-gear height and pad extents taken from the
                                      ///< UAV and the boat by the world
   mpc::MpcParams mpc{};
+  MpcNeParams mpc_ne{};  ///< used only by Method::kMpcNe
 
   /// The UAV (the MRS T650 of §5.1). The world copies it into flight.uav and derives the
   /// controller's physical constants (mass, inertia, rotor constants, thrust range) from
