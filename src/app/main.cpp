@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
   deckland::app::add_estimate_command(app);
   deckland::app::add_plot_command(app);
   deckland::app::add_replay_command(app);
+  deckland::app::add_report_command(app);
 
   try {
     app.parse(argc, argv);

@@ -458,9 +458,13 @@ template <class V>
 void visit_scenario(V& v, sim::Scenario& s, std::string& description) {
   v.text("name", s.name);
   v.text("description", description);
+  // The echo writes the first name of a value: "mpc-nofaa" is canonical, "mpc-no-faa" an
+  // alias kept for older files.
   v.choice("method", s.method,
            Options<sim::Method>{{"mpc-faa", sim::Method::kMpcFaa},
-                                {"mpc-no-faa", sim::Method::kMpcNoFaa}});
+                                {"mpc-nofaa", sim::Method::kMpcNoFaa},
+                                {"mpc-no-faa", sim::Method::kMpcNoFaa},
+                                {"mpc-ne", sim::Method::kMpcNe}});
   v.choice("start_phase", s.start_phase,
            Options<sim::StartPhase>{{"full", sim::StartPhase::kFull},
                                     {"follow", sim::StartPhase::kFollow}});

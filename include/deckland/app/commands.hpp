@@ -17,5 +17,6 @@ void add_campaign_command(CLI::App& app);
 void add_estimate_command(CLI::App& app);
 void add_plot_command(CLI::App& app);
 void add_replay_command(CLI::App& app);
+void add_report_command(CLI::App& app);
 
 }  // namespace deckland::app

@@ -118,6 +118,41 @@ TEST(ScenarioLoader, ReadsValuesConvertsDegreesAndKeepsDefaults) {
   EXPECT_EQ(l.file_seed, 1u);
 }
 
+TEST(ScenarioLoader, MethodNamesAndTheNoFaaAlias) {
+  struct Case {
+    const char* name;
+    sim::Method method;
+    bool faa;
+  };
+  for (const Case& c : {Case{"mpc-faa", sim::Method::kMpcFaa, true},
+                        Case{"mpc-nofaa", sim::Method::kMpcNoFaa, false},
+                        Case{"mpc-no-faa", sim::Method::kMpcNoFaa, false},
+                        Case{"mpc-ne", sim::Method::kMpcNe, false}}) {
+    const std::string p =
+        write_file("method.yaml", std::string("start_phase: follow\nmethod: ") + c.name + "\n");
+    const sim::Scenario s = load_scenario_file(p).scenario;
+    EXPECT_EQ(s.method, c.method) << c.name;
+    EXPECT_EQ(s.planner.faa, c.faa) << c.name;
+    // The echo (run.json) writes the canonical name: the alias comes back as mpc-nofaa.
+    const std::string canonical = c.method == sim::Method::kMpcNoFaa ? "mpc-nofaa" : c.name;
+    EXPECT_EQ(scenario_to_json(s)["method"], canonical) << c.name;
+    EXPECT_EQ(sim::to_string(s.method), canonical);
+  }
+  for (const char* bad : {"mpc_faa", "MPC-NE", "mpcne", "ne", "mpc-no_faa", ""}) {
+    const std::string p =
+        write_file("bad_method.yaml", std::string("name: x\nmethod: '") + bad + "'\n");
+    const std::string msg = error_of([&] { load_scenario_file(p); });
+    EXPECT_EQ(msg, p + ":2: method: expected one of mpc-faa|mpc-nofaa|mpc-no-faa|mpc-ne, got '" +
+                       bad + "'")
+        << bad;
+  }
+  // MPC-NE cannot approach the boat: only the landing-only start is valid.
+  const std::string p = write_file("ne_full.yaml", "method: mpc-ne\nstart_phase: full\n");
+  const std::string msg = error_of([&] { load_scenario_file(p); });
+  EXPECT_EQ(msg.rfind(p + ": invalid scenario: Scenario.start_phase: method mpc-ne needs", 0), 0u)
+      << msg;
+}
+
 TEST(ScenarioLoader, SeaPresetThenExplicitKeys) {
   const std::string p = write_file("preset.yaml", "sea: {preset: slight, period_s: 4}\n");
   const LoadedScenario l = load_scenario_file(p);

@@ -1,0 +1,219 @@
+#include "deckland/app/report.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <stdexcept>
+#include <string_view>
+
+#include "deckland/app/yaml_config.hpp"
+
+namespace deckland::app {
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+std::size_t metric_index(std::string_view name) {
+  for (std::size_t i = 0; i < kMetricNames.size(); ++i) {
+    if (kMetricNames[i] == name) return i;
+  }
+  throw std::logic_error("unknown metric");
+}
+
+/// A number for JSON: NaN and infinities are null.
+nlohmann::json num(double v) {
+  return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr);
+}
+
+std::string cell(double v, int digits) {
+  return std::isfinite(v) ? fmt::format("{:.{}f}", v, digits) : std::string("-");
+}
+
+/// The group names and methods of summary.json, in file order.
+std::vector<std::pair<std::string, std::string>> read_groups(const std::string& path,
+                                                             nlohmann::json& summary) {
+  std::ifstream in(path);
+  if (!in) throw ConfigError(fmt::format("{}: cannot open the file", path));
+  try {
+    in >> summary;
+  } catch (const nlohmann::json::exception& e) {
+    throw ConfigError(fmt::format("{}: invalid JSON: {}", path, e.what()));
+  }
+  if (!summary.is_object() || summary.value("schema", "") != "deckland.campaign.v1") {
+    throw ConfigError(fmt::format("{}: schema: expected deckland.campaign.v1", path));
+  }
+  if (!summary.contains("groups") || !summary["groups"].is_array()) {
+    throw ConfigError(fmt::format("{}: groups: expected a list of groups", path));
+  }
+  std::vector<std::pair<std::string, std::string>> groups;
+  for (const auto& g : summary["groups"]) {
+    if (!g.is_object() || !g.contains("name") || !g["name"].is_string() || !g.contains("method") ||
+        !g["method"].is_string()) {
+      throw ConfigError(fmt::format("{}: groups[{}]: expected an object with a name and a method",
+                                    path, groups.size()));
+    }
+    groups.emplace_back(g["name"].get<std::string>(), g["method"].get<std::string>());
+  }
+  return groups;
+}
+
+}  // namespace
+
+double ReportGroup::success_rate() const {
+  return runs > 0 ? static_cast<double>(successes) / runs : kNaN;
+}
+
+std::string setup_of_group(const std::string& name) {
+  const std::size_t slash = name.rfind('/');
+  return slash == std::string::npos ? name : name.substr(0, slash);
+}
+
+Report build_report(const std::string& dir) {
+  namespace fs = std::filesystem;
+  if (!fs::is_directory(dir)) {
+    throw ConfigError(
+        fmt::format("{}: not a directory (expected a campaign output directory "
+                    "with runs.csv and summary.json)",
+                    dir));
+  }
+  Report rep;
+  rep.dir = dir;
+  nlohmann::json summary;
+  const std::string summary_path = (fs::path(dir) / "summary.json").string();
+  const auto groups = read_groups(summary_path, summary);
+  rep.campaign = summary.value("campaign", "");
+  if (summary.contains("success_criteria")) rep.success_criteria = summary["success_criteria"];
+  const std::string runs_path = (fs::path(dir) / "runs.csv").string();
+  const std::vector<RunRecord> runs = read_runs_csv(runs_path);
+
+  // Per group: the run values, checked against summary.json.
+  std::vector<ReportGroup> per(groups.size());
+  std::vector<std::array<std::vector<double>, kMetricNames.size()>> values(groups.size());
+  for (std::size_t g = 0; g < groups.size(); ++g) {
+    per[g].group = groups[g].first;
+    per[g].setup = setup_of_group(groups[g].first);
+    per[g].method = groups[g].second;
+  }
+  const std::size_t i_aborted = metric_index("aborted_landings");
+  for (const RunRecord& r : runs) {
+    if (r.group_index < 0 || static_cast<std::size_t>(r.group_index) >= groups.size() ||
+        groups[static_cast<std::size_t>(r.group_index)].first != r.group) {
+      throw ConfigError(
+          fmt::format("{}: run {} of group '{}' (group_index {}) is not a group of {}", runs_path,
+                      r.run_index, r.group, r.group_index, summary_path));
+    }
+    ReportGroup& g = per[static_cast<std::size_t>(r.group_index)];
+    ++g.runs;
+    g.successes += r.success ? 1 : 0;
+    if (std::isfinite(r.metrics[i_aborted])) {
+      g.aborted_landings += std::lround(r.metrics[i_aborted]);
+    }
+    if (!r.touchdown) continue;
+    ++g.touchdowns;
+    for (std::size_t m = 0; m < kMetricNames.size(); ++m) {
+      values[static_cast<std::size_t>(r.group_index)][m].push_back(r.metrics[m]);
+    }
+  }
+  for (std::size_t g = 0; g < groups.size(); ++g) {
+    auto stats = [&](std::string_view name) {
+      return summarize_values(values[g][metric_index(name)]);
+    };
+    per[g].position_error_m = stats("position_error_m");
+    per[g].landing_duration_s = stats("landing_duration_s");
+    per[g].vertical_impact_velocity_mps = stats("vertical_impact_velocity_mps");
+    per[g].roll_error_deg = stats("roll_error_deg");
+    per[g].pitch_error_deg = stats("pitch_error_deg");
+  }
+  // Setups in the order of their first group; groups grouped by setup.
+  for (const ReportGroup& g : per) {
+    if (std::find(rep.setups.begin(), rep.setups.end(), g.setup) == rep.setups.end()) {
+      rep.setups.push_back(g.setup);
+    }
+  }
+  for (const std::string& s : rep.setups) {
+    for (const ReportGroup& g : per) {
+      if (g.setup == s) rep.groups.push_back(g);
+    }
+  }
+  return rep;
+}
+
+std::string format_report_markdown(const Report& rep) {
+  std::string out = fmt::format("## {}: landings per setup and method\n\n",
+                                rep.campaign.empty() ? rep.dir : rep.campaign);
+  out +=
+      "| setup | method | runs | success rate | failures | aborted landings | position error "
+      "mean [m] | position error std [m] | landing duration mean [s] | vertical impact mean "
+      "[m/s] | vertical impact max [m/s] | roll error std [deg] | pitch error std [deg] |\n";
+  out += "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+  for (const ReportGroup& g : rep.groups) {
+    out += fmt::format(
+        "| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n", g.setup, g.method,
+        g.runs,
+        std::isfinite(g.success_rate()) ? fmt::format("{:.0f} %", 100.0 * g.success_rate())
+                                        : std::string("-"),
+        g.failures(), g.aborted_landings, cell(g.position_error_m.mean, 3),
+        cell(g.position_error_m.std, 3), cell(g.landing_duration_s.mean, 1),
+        cell(g.vertical_impact_velocity_mps.mean, 2), cell(g.vertical_impact_velocity_mps.max, 2),
+        cell(g.roll_error_deg.std, 2), cell(g.pitch_error_deg.std, 2));
+  }
+  out +=
+      "\nSuccess rate and failures over all runs; aborted landings summed over all runs "
+      "(LANDING -> FOLLOW fallbacks); the other columns over the runs that touched down "
+      "(std: sample standard deviation; '-': no touchdown).\n";
+  if (rep.success_criteria.is_object() && rep.success_criteria.contains("rule")) {
+    out += fmt::format("Success: {}.\n", rep.success_criteria["rule"].get<std::string>());
+  }
+  return out;
+}
+
+nlohmann::json report_json(const Report& rep) {
+  nlohmann::json setups = nlohmann::json::array();
+  for (const std::string& s : rep.setups) {
+    nlohmann::json methods = nlohmann::json::array();
+    for (const ReportGroup& g : rep.groups) {
+      if (g.setup != s) continue;
+      methods.push_back({{"group", g.group},
+                         {"method", g.method},
+                         {"runs", g.runs},
+                         {"successes", g.successes},
+                         {"failures", g.failures()},
+                         {"success_rate", num(g.success_rate())},
+                         {"touchdowns", g.touchdowns},
+                         {"aborted_landings", g.aborted_landings},
+                         {"position_error_m",
+                          {{"mean", num(g.position_error_m.mean)},
+                           {"std", num(g.position_error_m.std)},
+                           {"count", g.position_error_m.count}}},
+                         {"landing_duration_s",
+                          {{"mean", num(g.landing_duration_s.mean)},
+                           {"std", num(g.landing_duration_s.std)},
+                           {"count", g.landing_duration_s.count}}},
+                         {"vertical_impact_velocity_mps",
+                          {{"mean", num(g.vertical_impact_velocity_mps.mean)},
+                           {"max", num(g.vertical_impact_velocity_mps.max)},
+                           {"count", g.vertical_impact_velocity_mps.count}}},
+                         {"roll_error_deg",
+                          {{"mean", num(g.roll_error_deg.mean)},
+                           {"std", num(g.roll_error_deg.std)},
+                           {"count", g.roll_error_deg.count}}},
+                         {"pitch_error_deg",
+                          {{"mean", num(g.pitch_error_deg.mean)},
+                           {"std", num(g.pitch_error_deg.std)},
+                           {"count", g.pitch_error_deg.count}}}});
+    }
+    setups.push_back({{"setup", s}, {"methods", methods}});
+  }
+  return {{"schema", "deckland.report.v1"},
+          {"campaign", rep.campaign},
+          {"dir", rep.dir},
+          {"success_criteria", rep.success_criteria},
+          {"setups", setups}};
+}
+
+}  // namespace deckland::app
