@@ -10,6 +10,7 @@
 #include "deckland/control/flight_controller.hpp"
 #include "deckland/sim/uav_flight_sim.hpp"
 #include "deckland/sim/uav_sensors.hpp"
+#include "deckland/sim/world.hpp"
 
 namespace {
 std::atomic<long> g_allocations{0};
@@ -74,6 +75,25 @@ TEST(FlightNoAlloc, ClosedLoopStepAllocatesNothing) {
   EXPECT_EQ(during, 0);
   EXPECT_GE(sim.contact().first_contact_time_s, 0.0);  // the loop included contact
   EXPECT_TRUE(std::isfinite(sink));
+}
+
+// The whole world with the MPC-NE pilot (sim/mpc_ne_pilot.hpp): from t = 0 through the wave
+// identification, the descent and the touchdown, every World::step after construction.
+TEST(FlightNoAlloc, MpcNeWorldStepAllocatesNothing) {
+  Scenario s;
+  s.method = Method::kMpcNe;
+  s.start_phase = StartPhase::kFollow;
+  s.waves.amplitude_m = 0.01;  // the calm preset (sea::SeaState::kCalm)
+  s.waves.period_s = 1.0;
+  s.time_limit_s = 60.0;
+  World w(s, 11);
+  const long before = g_allocations.load();
+  while (w.step()) {
+  }
+  const long during = g_allocations.load() - before;
+  EXPECT_EQ(during, 0);
+  EXPECT_GE(w.result().counters.wave_identifications, 1);  // the FFTs ran in the loop
+  EXPECT_TRUE(w.result().touchdown);                       // and so did the landing
 }
 
 }  // namespace
