@@ -18,6 +18,7 @@
 #include "deckland/sensing/uav_odometry.hpp"
 #include "deckland/sensing/usv_sensors.hpp"
 #include "deckland/sensing/uvdar.hpp"
+#include "deckland/sim/world.hpp"
 #include "estimate_metrics.hpp"
 
 namespace deckland::app {
@@ -36,17 +37,7 @@ enum Stream : std::uint64_t {
   kWander = 101,
 };
 
-/// SplitMix64 over (seed, stream), the same mix as sim::stream_seed.
-std::uint64_t stream_seed(std::uint64_t seed, std::uint64_t stream) {
-  std::uint64_t z = seed + 0x9E3779B97F4A7C15ULL * (stream + 1);
-  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
-  z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
-  z ^= z >> 31;
-  z += 0x9E3779B97F4A7C15ULL;
-  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
-  z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
-  return z ^ (z >> 31);
-}
+using sim::stream_seed;
 
 void require(bool ok, const std::string& what) {
   if (!ok) throw std::invalid_argument("deckland estimate: " + what);
