@@ -1,5 +1,7 @@
 #include "deckland/sim/mpc_ne_pilot.hpp"
 
+#include "deckland/sim/plan_handover.hpp"
+
 #include <algorithm>
 #include <stdexcept>
 
@@ -69,29 +71,8 @@ const baseline::MpcNePlanOutput& MpcNePilot::plan(const planner::UavPlanState& u
                                                   control::FlightController& controller,
                                                   RunCounters& c, mpc::Trajectory& last_plan) {
   const baseline::MpcNePlanOutput& out = planner_.update(uav, planner_state(state), deck);
-  switch (out.status) {
-    case planner::PlanStatus::kPlanned:
-    case planner::PlanStatus::kFallback:
-      ++c.plans;
-      if (out.status == planner::PlanStatus::kFallback) ++c.plan_fallbacks;
-      c.max_qp_iterations = std::max<long>(c.max_qp_iterations, out.qp_iterations);
-      if (planner_.mpc().last().max_slack > 1e-6) ++c.softened_plans;
-      if (controller.set_trajectory(out.trajectory) != control::TrajectoryAccept::kAccepted) {
-        ++c.trajectories_rejected;
-      } else {
-        last_plan = out.trajectory;
-      }
-      break;
-    case planner::PlanStatus::kNoPrediction:
-      ++c.plan_no_prediction;
-      break;
-    case planner::PlanStatus::kInvalidInput:
-      ++c.plan_invalid_input;
-      break;
-    case planner::PlanStatus::kNotDue:
-    case planner::PlanStatus::kNotPlanning:
-      break;
-  }
+  hand_over_plan({out.status, out.qp_iterations, planner_.mpc().last().max_slack, &out.trajectory},
+                 controller, c, last_plan);
   return out;
 }
 

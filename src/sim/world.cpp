@@ -13,6 +13,7 @@
 #include "deckland/mission/feasibility.hpp"
 #include "deckland/sensing/comm_link.hpp"
 #include "deckland/sim/mpc_ne_pilot.hpp"
+#include "deckland/sim/plan_handover.hpp"
 #include "deckland/sim/world_surfaces.hpp"
 
 namespace deckland::sim {
@@ -644,32 +645,11 @@ struct World::Impl {
         std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t_solve)
             .count();
     if (due && sink) sink->plan_end(t, plan);
-    RunCounters& c = result.counters;
-    switch (plan.status) {
-      case planner::PlanStatus::kPlanned:
-      case planner::PlanStatus::kFallback:
-        ++c.plans;
-        if (plan.status == planner::PlanStatus::kFallback) ++c.plan_fallbacks;
-        c.max_qp_iterations = std::max<long>(c.max_qp_iterations, plan.mpc.iterations);
-        if (plan.mpc.max_slack > 1e-6) ++c.softened_plans;
-        solve_us_pending = solve_us;
-        if (sink) sink->plan(t, plan.mpc.trajectory, solve_us);
-        if (controller.set_trajectory(plan.mpc.trajectory) !=
-            control::TrajectoryAccept::kAccepted) {
-          ++c.trajectories_rejected;
-        } else {
-          last_plan = plan.mpc.trajectory;
-        }
-        break;
-      case planner::PlanStatus::kNoPrediction:
-        ++c.plan_no_prediction;
-        break;
-      case planner::PlanStatus::kInvalidInput:
-        ++c.plan_invalid_input;
-        break;
-      case planner::PlanStatus::kNotDue:
-      case planner::PlanStatus::kNotPlanning:
-        break;
+    const PlanCycle cycle{plan.status, plan.mpc.iterations, plan.mpc.max_slack,
+                          &plan.mpc.trajectory};
+    if (hand_over_plan(cycle, controller, result.counters, last_plan)) {
+      solve_us_pending = solve_us;
+      if (sink) sink->plan(t, plan.mpc.trajectory, solve_us);
     }
   }
 

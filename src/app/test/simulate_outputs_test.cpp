@@ -4,6 +4,7 @@
 // ramp, so that the wave inversion and the ramp matter).
 #include <fmt/format.h>
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
@@ -102,7 +103,10 @@ double elevation_from_json(const nlohmann::json& waves, const Eigen::Vector2d& p
 class SimulateOutputs : public testing::Test {
  protected:
   static void SetUpTestSuite() {
-    dir_ = fs::path(testing::TempDir()) / "deckland_simulate_outputs_test";
+    // ctest runs every test of the suite in its own process, in parallel: one directory
+    // per process, or one process's set-up deletes the files another one is reading.
+    dir_ = fs::path(testing::TempDir()) /
+           ("deckland_simulate_outputs_test_" + std::to_string(::getpid()));
     fs::remove_all(dir_);
     fs::create_directories(dir_);
     std::ofstream(dir_ / "s.yaml") << kScenario;
@@ -112,6 +116,7 @@ class SimulateOutputs : public testing::Test {
     json_ = new nlohmann::json(run_json(*loaded_, *run_));
   }
   static void TearDownTestSuite() {
+    fs::remove_all(dir_);
     delete json_;
     delete run_;
     delete loaded_;
