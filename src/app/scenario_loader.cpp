@@ -349,9 +349,7 @@ void visit_estimator(V& v, estimation::UsvEstimatorParams& p) {
   auto m = v.map("estimator");
   m.boolean("identify_frequencies", p.identify_frequencies);
   m.number("reidentify_period_s", p.reidentify_period_s, 0.1, 1e4);
-  m.degrees("reidentify_heading_change_deg", p.reidentify_heading_change_rad, 0.0, 180.0);
   m.number("identifier_window_s", p.identifier.window_s, 5.0, 300.0);
-  m.number("identifier_min_window_s", p.identifier.min_window_s, 1.0, 300.0);
   m.number("max_delay_s", p.max_delay_s, 0.01, 10.0);
   m.number("gate_probability", p.gate_probability, 0.5, 1.0);
   m.integer("max_consecutive_rejections", p.max_consecutive_rejections, 1, 100000);

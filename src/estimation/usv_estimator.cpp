@@ -190,8 +190,6 @@ UsvEstimator::UsvEstimator(const UsvEstimatorParams& p) : params_(p), identifier
       !std::isfinite(p.gnss_white_std_h_m) || !std::isfinite(p.gnss_white_std_v_m))
     bad("gnss_white_std_*_m must be finite and >= 0");
   if (!std::isfinite(p.heave_equilibrium_m)) bad("heave_equilibrium_m must be finite");
-  if (!(p.reidentify_heading_change_rad >= 0.0) || !std::isfinite(p.reidentify_heading_change_rad))
-    bad("reidentify_heading_change_rad must be finite and >= 0");
   for (double s : {p.init_position_std_m, p.init_velocity_std_mps, p.init_attitude_std_rad,
                    p.init_yaw_std_rad, p.init_rate_std_radps, p.init_heave_equilibrium_std_m,
                    p.init_trim_std_rad, p.init_gyro_bias_std_radps}) {
@@ -396,7 +394,6 @@ AddResult UsvEstimator::add(const sensing::UsvImuMeasurement& m) {
   if (att) {
     have_imu_attitude_ = true;
     last_imu_euler_ = c.euler_w_b;
-    note_heading(c.t_meas, c.euler_w_b.z());
   }
   // The IMU history for the wave identification (it does not need the filter).
   if (att || force) {
@@ -635,26 +632,10 @@ void UsvEstimator::advance_to(double t_now) {
   }
 }
 
-void UsvEstimator::note_heading(double t_meas, double yaw) {
-  if (!(params_.reidentify_heading_change_rad > 0.0)) return;
-  if (std::isnan(segment_heading_rad_)) {
-    segment_heading_rad_ = yaw;
-    return;
-  }
-  if (std::abs(math::wrap_angle(yaw - segment_heading_rad_)) >
-      params_.reidentify_heading_change_rad) {
-    segment_heading_rad_ = yaw;
-    segment_start_t_ = std::max(segment_start_t_, t_meas);
-  }
-}
-
 void UsvEstimator::maybe_identify(double t_now) {
   if (!params_.identify_frequencies || !std::isfinite(last_imu_t_)) return;
-  // Periodically, and once as soon as a new segment (after a course change) is long enough.
-  const double t_segment_ready = segment_start_t_ + params_.identifier.min_window_s;
-  const bool segment_ready = last_id_time_ < t_segment_ready && last_imu_t_ >= t_segment_ready;
-  if (t_now - last_id_time_ < params_.reidentify_period_s && !segment_ready) return;
-  const WaveIdResult r = identifier_.identify(last_imu_t_, segment_start_t_);
+  if (t_now - last_id_time_ < params_.reidentify_period_s) return;
+  const WaveIdResult r = identifier_.identify(last_imu_t_);
   if (!r.valid) return;  // not enough history yet: try again at the next call
   last_id_time_ = t_now;
   last_id_ = r;

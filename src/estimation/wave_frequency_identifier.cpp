@@ -28,7 +28,6 @@ WaveFrequencyIdentifier::WaveFrequencyIdentifier(const WaveIdentifierParams& p) 
   if (!(p.relative_threshold >= 0.0 && p.relative_threshold < 1.0))
     bad("relative_threshold must be in [0, 1)");
   if (!(p.min_coverage > 0.0 && p.min_coverage <= 1.0)) bad("min_coverage must be in (0, 1]");
-  if (!(p.min_window_s > 0.0) || !std::isfinite(p.min_window_s)) bad("min_window_s must be > 0");
 }
 
 void WaveFrequencyIdentifier::clear() {
@@ -64,12 +63,11 @@ bool WaveFrequencyIdentifier::add_sample(double t, double roll, double pitch, do
   return true;
 }
 
-WaveIdResult WaveFrequencyIdentifier::identify(double t_end, double t_begin) const {
+WaveIdResult WaveFrequencyIdentifier::identify(double t_end) const {
   WaveIdResult out;
-  if (!std::isfinite(t_end) || count_ < 8 || std::isnan(t_begin)) return out;
-  const double t_start = std::max(t_end - params_.window_s, t_begin);
-  const double W = t_end - t_start;
-  if (W < std::min(params_.min_window_s, params_.window_s) - 1e-9) return out;
+  if (!std::isfinite(t_end) || count_ < 8) return out;
+  const double W = params_.window_s;
+  const double t_start = t_end - W;
   int first = 0;
   while (first < count_ && at(first).t < t_start) ++first;
   int last = count_ - 1;

@@ -36,8 +36,7 @@
 ///
 /// Wave frequencies: identified from the IMU history (roll, pitch and, when sent, the
 /// vertical specific force) with WaveFrequencyIdentifier every reidentify_period_s, which
-/// re-discretises the model (a few hundred microseconds). After a course change the window
-/// restarts at the change (encounter frequencies shift with the heading, Doppler).
+/// re-discretises the model (a few hundred microseconds).
 ///
 /// Robustness: every measurement is checked (validity flag, finite values, symmetric
 /// positive-definite covariance) and gated with a chi-square test on its innovation; the
@@ -116,15 +115,6 @@ struct UsvEstimatorParams {
   WaveIdentifierParams identifier{};
   bool identify_frequencies = true;          ///< run the online identification
   double reidentify_period_s = 10.0;         ///< [s]
-  /// A course change: the IMU heading has moved this far from its value at the start of
-  /// the current identification segment [rad]. The encounter frequencies shift with the
-  /// boat's velocity relative to the waves (omega_e = omega - k U cos(beta); at 2 m/s on
-  /// the 5 s wave of §5.4 that is +-0.32 rad/s between head and following seas), so the
-  /// samples from before the change are cut off: the next identification uses only samples
-  /// after it, as soon as they span identifier.min_window_s. 0.35 rad (20 deg) is above
-  /// the yaw motion of the boat in waves (a few degrees) and well below a turn of a square
-  /// path (90 deg, §5.5). 0 disables it.
-  double reidentify_heading_change_rad = 0.35;
   double frequency_change_tol_radps = 0.01;  ///< re-discretise only for larger changes
 
   double dt_s = 0.01;               ///< filter grid step [s]
@@ -239,7 +229,6 @@ class UsvEstimator {
   void store_history(long step);
   void refresh_accel_rows();
   void maybe_identify(double t_now);
-  void note_heading(double t_meas, double yaw);
 
   UsvEstimatorParams params_;
   WaveFrequencies freq_{};
@@ -249,9 +238,6 @@ class UsvEstimator {
   WaveIdResult last_id_{};
   int identifications_ = 0;
   double last_id_time_ = -std::numeric_limits<double>::infinity();
-  /// Start of the identification segment (the last course change) and its heading.
-  double segment_start_t_ = -std::numeric_limits<double>::infinity();
-  double segment_heading_rad_ = std::numeric_limits<double>::quiet_NaN();
   double last_imu_t_ = std::numeric_limits<double>::quiet_NaN();
 
   bool initialized_ = false;

@@ -20,7 +20,6 @@
 
 #include <array>
 #include <cstdint>
-#include <limits>
 
 #include "deckland/estimation/usv_model.hpp"
 
@@ -39,12 +38,6 @@ struct WaveIdentifierParams {
   double min_separation_radps = 0.15;  ///< two peaks closer than this are one peak [rad/s]
   double relative_threshold = 0.1;     ///< a peak must have this fraction of the largest's power
   double min_coverage = 0.8;           ///< fraction of the window that the samples must span
-  /// Shortest window that identify() accepts when its window is cut by t_begin (a course
-  /// change, see UsvEstimatorParams::reidentify_heading_change_rad) [s]. 20 s holds four
-  /// periods of the paper's 5 s wave (§5.4): a Hann main lobe of +-0.63 rad/s, enough to
-  /// place the dominant encounter peak, which the log-parabolic fit refines. A window_s
-  /// shorter than this is its own minimum.
-  double min_window_s = 20.0;
 };
 
 /// Result of one identification. Frequencies are ordered by decreasing spectral power;
@@ -68,12 +61,9 @@ class WaveFrequencyIdentifier {
   /// non-finite channel value marks that channel missing in this sample.
   bool add_sample(double t, double roll_rad, double pitch_rad, double vertical_accel_mps2);
 
-  /// Identifies up to kMaxOscillators peaks from the samples in
-  /// [max(t_end - window, t_begin), t_end]. Not valid if that window is shorter than
-  /// min_window_s or the samples span less than min_coverage of it. t_begin cuts off the
-  /// samples from before a course change, whose encounter frequencies differ (Doppler).
-  WaveIdResult identify(double t_end,
-                        double t_begin = -std::numeric_limits<double>::infinity()) const;
+  /// Identifies up to kMaxOscillators peaks from the samples in [t_end - window, t_end].
+  /// Not valid if the samples span less than min_coverage of the window.
+  WaveIdResult identify(double t_end) const;
 
   void clear();
   int size() const { return count_; }

@@ -283,38 +283,5 @@ TEST(EstimatorInit, AutoInitialisesAtFirstGnssFix) {
   EXPECT_NEAR(e.x()(sidx::kZ), e.params().heave_equilibrium_m, 1e-12);
 }
 
-// A 90 deg course change shifts the encounter frequency; the estimator re-identifies from
-// the samples after the turn as soon as they span the identifier's minimum window, instead
-// of waiting for the 60 s window to flush the old leg.
-TEST(EstimatorIdentification, ReidentifiesAfterACourseChange) {
-  UsvEstimatorParams p;
-  p.reidentify_period_s = 1000.0;  // only the first identification and the course change
-  UsvEstimator e(p);
-  test::Noise n(9);
-  const double t_turn = 70.0;
-  auto imu_at = [&](double t) {
-    const bool after = t >= t_turn;
-    const double w = after ? 1.6 : 1.0;
-    const Eigen::Vector3d euler(0.05 * std::cos(w * t), 0.03 * std::sin(w * t),
-                                after ? 1.5708 : 0.0);
-    return test::make_imu(t, 0.0, euler, Eigen::Vector3d::Zero(), test::diag3(1e-6, 1e-6, 1e-6),
-                          test::diag3(1e-4, 1e-4, 1e-4), n);
-  };
-  for (int k = 0; k <= 1000; ++k) {  // 100 s at 10 Hz
-    const double t = 0.1 * k;
-    e.add(imu_at(t));
-    e.advance_to(t);
-    if (t < t_turn + 19.0) {
-      // Before the turn window is long enough, the 1.0 rad/s leg leads (the first
-      // identification, at 48 s with 80 % of the window, sees only it).
-      if (t > 50.0) {
-        EXPECT_NEAR(e.last_identification().frequencies.omega_radps[0], 1.0, 0.05) << t;
-      }
-    }
-  }
-  EXPECT_EQ(e.identifications(), 2);
-  EXPECT_NEAR(e.last_identification().frequencies.omega_radps[0], 1.6, 0.05);
-}
-
 }  // namespace
 }  // namespace deckland::estimation

@@ -121,26 +121,5 @@ TEST(WaveFrequencyIdentifier, RejectsBadSamplesAndParameters) {
   EXPECT_THROW(WaveFrequencyIdentifier{p}, std::invalid_argument);
 }
 
-// A course change shifts the encounter frequency (Doppler): 1.0 rad/s for 50 s, then
-// 1.6 rad/s. The full 60 s window still holds both; cut at the change, only the new one.
-TEST(WaveFrequencyIdentifier, WindowCutAtACourseChange) {
-  WaveFrequencyIdentifier id;  // 60 s window, 20 s minimum
-  std::mt19937_64 g(11);
-  std::normal_distribution<double> n(0.0, 0.002);
-  const double t_change = 50.0;
-  for (int k = 0; k <= 800; ++k) {  // 0-80 s at 10 Hz
-    const double t = 0.1 * k;
-    const double w = t < t_change ? 1.0 : 1.6;
-    id.add_sample(t, 0.05 * std::cos(w * t) + n(g), 0.03 * std::sin(w * t) + n(g), kNaN);
-  }
-  const WaveIdResult mixed = id.identify(80.0);
-  ASSERT_TRUE(mixed.valid);
-  ASSERT_GE(mixed.peaks, 2);  // both legs' peaks are in the full window
-  expect_match(id.identify(80.0, t_change), {1.6}, 0.05);
-  // Shorter than min_window_s after the cut: not valid (the caller keeps its frequencies).
-  EXPECT_FALSE(id.identify(65.0, t_change).valid);
-  EXPECT_FALSE(id.identify(80.0, kNaN).valid);
-}
-
 }  // namespace
 }  // namespace deckland::estimation
