@@ -30,6 +30,13 @@ nlohmann::json num(double v) {
   return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr);
 }
 
+/// {mean, <spread>, count} of one touchdown metric; spread is "std" or "max".
+nlohmann::json stat_json(const SummaryStats& st, const std::string& spread) {
+  return {{"mean", num(st.mean)},
+          {spread, num(spread == "max" ? st.max : st.std)},
+          {"count", st.count}};
+}
+
 std::string cell(double v, int digits) {
   return std::isfinite(v) ? fmt::format("{:.{}f}", v, digits) : std::string("-");
 }
@@ -178,34 +185,20 @@ nlohmann::json report_json(const Report& rep) {
     nlohmann::json methods = nlohmann::json::array();
     for (const ReportGroup& g : rep.groups) {
       if (g.setup != s) continue;
-      methods.push_back({{"group", g.group},
-                         {"method", g.method},
-                         {"runs", g.runs},
-                         {"successes", g.successes},
-                         {"failures", g.failures()},
-                         {"success_rate", num(g.success_rate())},
-                         {"touchdowns", g.touchdowns},
-                         {"aborted_landings", g.aborted_landings},
-                         {"position_error_m",
-                          {{"mean", num(g.position_error_m.mean)},
-                           {"std", num(g.position_error_m.std)},
-                           {"count", g.position_error_m.count}}},
-                         {"landing_duration_s",
-                          {{"mean", num(g.landing_duration_s.mean)},
-                           {"std", num(g.landing_duration_s.std)},
-                           {"count", g.landing_duration_s.count}}},
-                         {"vertical_impact_velocity_mps",
-                          {{"mean", num(g.vertical_impact_velocity_mps.mean)},
-                           {"max", num(g.vertical_impact_velocity_mps.max)},
-                           {"count", g.vertical_impact_velocity_mps.count}}},
-                         {"roll_error_deg",
-                          {{"mean", num(g.roll_error_deg.mean)},
-                           {"std", num(g.roll_error_deg.std)},
-                           {"count", g.roll_error_deg.count}}},
-                         {"pitch_error_deg",
-                          {{"mean", num(g.pitch_error_deg.mean)},
-                           {"std", num(g.pitch_error_deg.std)},
-                           {"count", g.pitch_error_deg.count}}}});
+      methods.push_back(
+          {{"group", g.group},
+           {"method", g.method},
+           {"runs", g.runs},
+           {"successes", g.successes},
+           {"failures", g.failures()},
+           {"success_rate", num(g.success_rate())},
+           {"touchdowns", g.touchdowns},
+           {"aborted_landings", g.aborted_landings},
+           {"position_error_m", stat_json(g.position_error_m, "std")},
+           {"landing_duration_s", stat_json(g.landing_duration_s, "std")},
+           {"vertical_impact_velocity_mps", stat_json(g.vertical_impact_velocity_mps, "max")},
+           {"roll_error_deg", stat_json(g.roll_error_deg, "std")},
+           {"pitch_error_deg", stat_json(g.pitch_error_deg, "std")}});
     }
     setups.push_back({{"setup", s}, {"methods", methods}});
   }
