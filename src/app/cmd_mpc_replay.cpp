@@ -109,6 +109,7 @@ void add_mpc_replay_command(CLI::App& app) {
     j["start_row"] = cfg.start_row;
     j["plant"] = opt->plant;
     j["faa"] = cfg.faa;
+    j["tilt_consistent_reference"] = cfg.faa && cfg.tilt_consistent_reference;
     std::fflush(stdout);
     fmt::print("{}\n", j.dump());
     if (!r.touched_down) throw CLI::RuntimeError(1);

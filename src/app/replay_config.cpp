@@ -56,6 +56,8 @@ void load_replay_config(const std::string& path, ReplayConfig& cfg) {
   land.number("v_la_mps", cfg.v_la_mps, 0.01, 4.0);
   land.number("v_fa_mps", cfg.v_fa_mps, 0.01, 4.0);
   land.number("flare_height_m", cfg.flare_height_m, 0.0, 20.0);
+  land.boolean("tilt_consistent_reference", cfg.tilt_consistent_reference);
+  land.number("alignment_time_s", cfg.alignment_time_s, 0.01, 2.0);
   land.finish();
   root.finish();
 }

@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "deckland/math/rotation.hpp"
+#include "deckland/mpc/tilt_alignment.hpp"
 #include "deckland/uav/dynamics.hpp"
 
 namespace deckland::app {
@@ -159,6 +160,7 @@ ReplayResult run_replay(const DeckRecording& deck, const ReplayConfig& cfg) {
     // consistent (both v_fa relative to the deck) through the contact, so the UAV arrives
     // at the approach speed instead of hovering just above the deck.
     double h = d;
+    std::array<double, kN> feet_height{};
     for (int k = 1; k <= kN; ++k) {
       const math::Vector12& dk = deck.x[static_cast<std::size_t>(std::min(row + k, last))];
       const double v = (!flare && h > cfg.flare_height_m) ? cfg.v_la_mps : cfg.v_fa_mps;
@@ -167,13 +169,19 @@ ReplayResult run_replay(const DeckRecording& deck, const ReplayConfig& cfg) {
       r.segment<3>(idx::kX) += deck_normal(dk) * u.landing_gear_height_m;
       r(idx::kZ) += h;
       r(idx::kVz) -= v;
-      if (!flare) {  // Descent: level attitude, heading with the deck
-        r(idx::kRoll) = 0.0;
-        r(idx::kPitch) = 0.0;
-        r(idx::kRollRate) = 0.0;
-        r(idx::kPitchRate) = 0.0;
-      }
       in.reference[static_cast<std::size_t>(k - 1)] = r;
+      feet_height[static_cast<std::size_t>(k - 1)] = h;
+    }
+    // With FAA, the reference the alignment can fly (tilt_alignment.hpp); otherwise, and
+    // while the touchdown is beyond the horizon, Descent asks for a level attitude.
+    const bool aligned = cfg.faa && cfg.tilt_consistent_reference &&
+                         mpc::align_reference_with_tilt(in.reference, feet_height,
+                                                        cfg.alignment_time_s, u.gravity_mps2);
+    if (!flare && !aligned) {
+      for (math::Vector12& r : in.reference) {
+        r.segment<2>(idx::kRoll).setZero();
+        r.segment<2>(idx::kRollRate).setZero();
+      }
     }
 
     const mpc::WeightSet& w = cycle_weights(cfg, flare, no_faa);

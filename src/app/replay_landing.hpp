@@ -49,6 +49,10 @@ struct ReplayConfig {
   double pad_half_length_m = 1.25;  ///< pad 2.5 x 1.7 m, paper §5.1
   double pad_half_width_m = 0.85;
   bool faa = true;
+  /// The tilt-consistent touchdown reference (mpc/tilt_alignment.hpp); false gives the
+  /// paper's reference (pad position with the deck's attitude) for comparison.
+  bool tilt_consistent_reference = true;
+  double alignment_time_s = 0.5;  ///< tilt alignment before touchdown (tilt_alignment.hpp)
   PlantKind plant = PlantKind::kLinear;
   int start_row = 183;
   double start_height_m = 5.0;

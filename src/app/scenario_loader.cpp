@@ -417,6 +417,8 @@ void visit_planner(V& v, planner::PlannerParams& p) {
   auto m = v.map("planner");
   m.number("landing_approach_velocity_mps", p.landing_approach_velocity_mps, 0.01, 10.0);
   m.number("flare_approach_velocity_mps", p.flare_approach_velocity_mps, 0.01, 10.0);
+  m.boolean("tilt_consistent_reference", p.tilt_consistent_reference);
+  m.number("alignment_time_s", p.alignment_time_s, 0.01, 2.0);
   m.number("navigation_rate_hz", p.navigation_rate_hz, 0.1, 1000.0);
   m.number("follow_rate_hz", p.follow_rate_hz, 0.1, 1000.0);
   m.number("approach_speed_mps", p.approach_speed_mps, 0.01, 50.0);

@@ -4,11 +4,13 @@ set(DECKLAND_MPC_SOURCES
   ${CMAKE_CURRENT_SOURCE_DIR}/weights.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/mpc_params.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/condensed_model.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/landing_mpc.cpp)
+  ${CMAKE_CURRENT_SOURCE_DIR}/landing_mpc.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/tilt_alignment.cpp)
 deckland_module(mpc SOURCES ${DECKLAND_MPC_SOURCES} DEPS deckland::uav deckland::qp)
 
 deckland_test(mpc_test
   SOURCES test/condensed_model_test.cpp test/weights_test.cpp test/landing_mpc_test.cpp
+          test/tilt_alignment_test.cpp
   DEPS deckland::mpc)
 
 # The allocation test compiles the MPC sources itself so that Eigen's malloc guard

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "deckland/math/rotation.hpp"
+#include "deckland/mpc/tilt_alignment.hpp"
 
 namespace deckland::planner {
 namespace {
@@ -74,6 +75,7 @@ void PlannerParams::validate() const {
   positive(pad_half_length_m, "pad_half_length_m");
   positive(pad_half_width_m, "pad_half_width_m");
   positive(flare_height_m, "flare_height_m");
+  positive(alignment_time_s, "alignment_time_s");
   if (!(flare_floor_m >= 0.0) || !(landing_gear_height_m >= 0.0) || !(over_pad_margin_m >= 0.0)) {
     throw std::invalid_argument(
         "PlannerParams: flare_floor_m, landing_gear_height_m and over_pad_margin_m must be >= 0");
@@ -90,6 +92,7 @@ TrajectoryGenerator::TrajectoryGenerator(const PlannerParams& params,
     : params_(params),
       mpc_(mpc_params, uav),
       flare_weights_(params.faa ? params.weights.flare : params.weights.flare.without_faa()),
+      gravity_mps2_(uav.gravity_mps2),
       t_last_plan_s_(-std::numeric_limits<double>::infinity()),
       u_prev_(Eigen::Vector4d::Constant(mpc_.u_hover())) {
   params_.validate();
@@ -149,9 +152,12 @@ bool TrajectoryGenerator::build_reference(const UavPlanState& uav, State state,
   const double g = params_.landing_gear_height_m;
   // Descent/Flare guide height of the feet above the deck, starting at the current one.
   double h_guide = 0.0;
-  if (deck.valid && (state == State::kDescent || state == State::kFlare)) {
+  const bool landing =
+      state == State::kDescent || state == State::kFlare || state == State::kLanded;
+  if (deck.valid && landing) {
     h_guide = height_above_plane(x.p_w, deck.at(uav.t_s)) - g;
   }
+  std::array<double, mpc::kHorizon> guide_feet_height{};
   for (int i = 0; i < mpc::kHorizon; ++i) {
     const double tk = (i + 1) * mpc::kStepS;
     Vector12 r = Vector12::Zero();
@@ -224,6 +230,7 @@ bool TrajectoryGenerator::build_reference(const UavPlanState& uav, State state,
                                  : params_.flare_approach_velocity_mps;
         h_guide = std::max(h_guide - v_app * mpc::kStepS, floor);
         const double h = h_guide;
+        guide_feet_height[static_cast<std::size_t>(i)] = h;
         const double vz_rel = h > floor ? -v_app : 0.0;
         if (flare) {
           // Full pad state (§4.3): the touchdown pose is the pad plus the landing-gear
@@ -233,11 +240,11 @@ bool TrajectoryGenerator::build_reference(const UavPlanState& uav, State state,
           r.segment<3>(idx::kRoll) = pad.euler;
           r.segment<3>(idx::kVx) = pad.v_w + n * vz_rel;
           r.segment<3>(idx::kRollRate) = pad.euler_rate;
-        } else {
+        } else {  // the deck's attitude is kept for the alignment below
           r.segment<3>(idx::kX) = pad.p_w + Eigen::Vector3d(0, 0, g + h);
           r.segment<3>(idx::kVx) = pad.v_w + Eigen::Vector3d(0, 0, vz_rel);
-          r(idx::kYaw) = pad.euler.z();
-          r(idx::kYawRate) = pad.euler_rate.z();
+          r.segment<3>(idx::kRoll) = pad.euler;
+          r.segment<3>(idx::kRollRate) = pad.euler_rate;
         }
         break;
       }
@@ -246,6 +253,17 @@ bool TrajectoryGenerator::build_reference(const UavPlanState& uav, State state,
         return false;
     }
     ref[static_cast<std::size_t>(i)] = r;
+  }
+  if (landing) {
+    const bool aligned = params_.faa && params_.tilt_consistent_reference &&
+                         mpc::align_reference_with_tilt(ref, guide_feet_height,
+                                                        params_.alignment_time_s, gravity_mps2_);
+    if (state == State::kDescent && !aligned) {  // Descent: level, heading with the deck
+      for (Vector12& r : ref) {
+        r.segment<2>(idx::kRoll).setZero();
+        r.segment<2>(idx::kRollRate).setZero();
+      }
+    }
   }
   return true;
 }

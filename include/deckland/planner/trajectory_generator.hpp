@@ -81,6 +81,15 @@ struct PlannerParams {
   double over_pad_margin_m = 1.0;
   PhaseWeights weights{};
   bool faa = true;  ///< false: the Flare weights lose their alpha terms (Fig. 8 ablation)
+  /// With FAA, the Descent/Flare reference the alignment can fly once the guide's touchdown
+  /// is inside the horizon (mpc/tilt_alignment.hpp); false: the paper's reference (pad
+  /// position with the deck's attitude).
+  bool tilt_consistent_reference = true;
+  /// How long before the guide's touchdown the attitude reference turns to the deck's
+  /// tilt [s]. Design choice, measured on the recorded deck (README "Tilt-consistent
+  /// touchdown reference"): 0.5 s keeps the attitude error near 1 deg with a drift of a
+  /// few cm; 0.2 s doubles the attitude error, 0.8 s the position error.
+  double alignment_time_s = 0.5;
 
   /// @throws std::invalid_argument naming the first invalid field.
   void validate() const;
@@ -144,6 +153,7 @@ class TrajectoryGenerator {
   PlannerParams params_;
   mpc::LandingMpc mpc_;
   mpc::WeightSet flare_weights_;  ///< flare weights after the faa switch
+  double gravity_mps2_;           ///< the linearisation's g (tilt alignment)
   PlanOutput out_{};
   double t_last_plan_s_;
   mission::State last_state_ = mission::State::kIdle;

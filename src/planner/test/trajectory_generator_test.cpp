@@ -83,14 +83,18 @@ TEST_F(PlannerTest, DescentGuideSlowsToTheFlareSpeedBelowTheFlareHeight) {
 }
 
 TEST_F(PlannerTest, FlareReferenceIsTheFullPadStateAlongItsNormal) {
+  // The paper's reference (§4.3), without the tilt-consistent alignment.
+  PlannerParams paper = params_;
+  paper.tilt_consistent_reference = false;
+  const TrajectoryGenerator gen(paper, mpc::MpcParams{}, uav::UavParams{});
   const double t = 7.3;
   const DeckPrediction deck = wavy_deck(t);
   UavPlanState uav;
   uav.t_s = t;
   uav.x.p_w = deck.at(t).p_w + Eigen::Vector3d(0, 0, 0.6);
   std::array<math::Vector12, mpc::kHorizon> ref{};
-  ASSERT_TRUE(gen_.build_reference(uav, State::kFlare, deck, ref));
-  const double h0 = gen_.feet_height_above_deck(uav.x, deck.at(t));
+  ASSERT_TRUE(gen.build_reference(uav, State::kFlare, deck, ref));
+  const double h0 = gen.feet_height_above_deck(uav.x, deck.at(t));
   for (int i = 0; i < mpc::kHorizon; ++i) {
     const double tk = (i + 1) * mpc::kStepS;
     const math::EulerState pad = deck.at(t + tk);
@@ -106,6 +110,36 @@ TEST_F(PlannerTest, FlareReferenceIsTheFullPadStateAlongItsNormal) {
                 std::max(h0 - params_.flare_approach_velocity_mps * tk, -params_.flare_floor_m),
                 1e-9);
   }
+}
+
+TEST_F(PlannerTest, AlignedFlareReferenceMeetsThePadAtTheGuidesTouchdown) {
+  PlannerParams paper = params_;
+  paper.tilt_consistent_reference = false;
+  const TrajectoryGenerator gen_paper(paper, mpc::MpcParams{}, uav::UavParams{});
+  const double t = 7.3;
+  const DeckPrediction deck = wavy_deck(t);
+  UavPlanState uav;
+  uav.t_s = t;
+  uav.x.p_w = deck.at(t).p_w + Eigen::Vector3d(0, 0, 0.62);  // feet 0.47 m up: 0.94 s to go
+  std::array<math::Vector12, mpc::kHorizon> aligned{}, pad{};
+  ASSERT_TRUE(gen_.build_reference(uav, State::kFlare, deck, aligned));
+  ASSERT_TRUE(gen_paper.build_reference(uav, State::kFlare, deck, pad));
+  const double h0 = gen_.feet_height_above_deck(uav.x, deck.at(t));
+  const int k_td =
+      static_cast<int>(std::ceil(h0 / params_.flare_approach_velocity_mps / mpc::kStepS)) - 1;
+  ASSERT_GT(k_td, 5);
+  ASSERT_LT(k_td, mpc::kHorizon);
+  for (int i = 0; i < mpc::kHorizon; ++i) {
+    const auto& a = aligned[static_cast<std::size_t>(i)];
+    const auto& p = pad[static_cast<std::size_t>(i)];
+    EXPECT_EQ(a(idx::kZ), p(idx::kZ));
+    EXPECT_EQ(a(idx::kYaw), p(idx::kYaw));
+    if (i >= k_td) {
+      EXPECT_NEAR((a - p).norm(), 0.0, 1e-12) << "stage " << i;
+    }
+  }
+  // Before touchdown the alignment shifts the reference (the deck rolls in wavy_deck).
+  EXPECT_GT((aligned[0] - pad[0]).segment<2>(idx::kX).norm(), 1e-3);
 }
 
 TEST_F(PlannerTest, FaaSwitchOnlyChangesTheFlareWeights) {
