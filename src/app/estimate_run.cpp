@@ -24,20 +24,9 @@
 namespace deckland::app {
 namespace {
 
-/// Random streams of a run. Waves and boat sensors use the closed-loop world's stream numbers
-/// (src/sim/world.cpp), so one seed gives the same sea and boat sensors in both.
-enum Stream : std::uint64_t {
-  kWaves = 1,
-  kUsvGnss = 2,
-  kUsvImu = 3,
-  kLink = 4,
-  kAprilTag = 5,
-  kUvdar = 6,
-  kOdometry = 7,
-  kWander = 101,
-};
-
 using sim::stream_seed;
+using sim::kWaves, sim::kUsvGnss, sim::kUsvImu, sim::kLink, sim::kAprilTag, sim::kUvdar,
+    sim::kOdometry, sim::kWander;
 
 void require(bool ok, const std::string& what) {
   if (!ok) throw std::invalid_argument("deckland estimate: " + what);
@@ -234,9 +223,7 @@ nlohmann::json run_estimate(const sim::Scenario& scenario, const EstimateOptions
     est_params.gnss_white_std_v_m = sc.usv_gnss.sigma_white_v_m;
   }
 
-  sea::WaveParams wave_params = sc.waves;
-  wave_params.phase_seed = stream_seed(opt.seed, kWaves);
-  const sea::WaveField waves(wave_params);
+  const sea::WaveField waves(sim::seeded_waves(sc, opt.seed, t0));
   usv::Usv boat(sc.usv, waves, sc.boat.current);
   usv::Autopilot autopilot(sc.boat.autopilot, sc.usv);
   start_boat(sc, t0, boat, autopilot);

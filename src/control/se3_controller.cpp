@@ -53,6 +53,10 @@ Se3Controller::Se3Controller(const Se3ControllerParams& p) : params_(p) {
           "need 0 < thrust_min_n < thrust_max_n");
   require(p.thrust_max_n > p.mass_kg * p.gravity_mps2,
           "thrust_max_n must exceed the weight m g, got " + std::to_string(p.thrust_max_n));
+  require(std::isfinite(p.min_vertical_thrust_ratio) && p.min_vertical_thrust_ratio >= 0.0 &&
+              p.min_vertical_thrust_ratio < 1.0,
+          "min_vertical_thrust_ratio must be in [0, 1), got " +
+              std::to_string(p.min_vertical_thrust_ratio));
   require(std::isfinite(p.max_body_rate_radps) && p.max_body_rate_radps > 0.0,
           "max_body_rate_radps must be > 0");
 }
@@ -83,7 +87,8 @@ Se3Output Se3Controller::update(const UavState& x, const Reference& ref, double 
 
   // Tilt limit: keep the vertical component, shrink the horizontal one.
   const double tan_tilt = std::tan(p.max_tilt_rad);
-  const double fz_min = p.thrust_min_n * std::cos(p.max_tilt_rad);
+  const double fz_min = std::max(p.thrust_min_n * std::cos(p.max_tilt_rad),
+                                 p.min_vertical_thrust_ratio * p.mass_kg * p.gravity_mps2);
   if (f_d.z() < fz_min) {
     f_d.z() = fz_min;
     out.status.tilt_limited = true;
@@ -111,7 +116,8 @@ Se3Output Se3Controller::update(const UavState& x, const Reference& ref, double 
   Eigen::Vector3d omega_cmd = -(p.kq.array() * e_R.array()).matrix();
   if (p.use_rate_feedforward) {
     // Differential flatness: the jerk normal to b3d turns the thrust direction.
-    const Eigen::Vector3d h = (p.mass_kg / thrust) * (ref.j_w - b3d.dot(ref.j_w) * b3d);
+    const double thrust_ff = std::max(thrust, fz_min);
+    const Eigen::Vector3d h = (p.mass_kg / thrust_ff) * (ref.j_w - b3d.dot(ref.j_w) * b3d);
     const Eigen::Vector3d omega_d_d(-h.dot(R_d.col(1)), h.dot(R_d.col(0)),
                                     ref.heading_rate_radps * b3d.z());
     omega_cmd += x.R_w_b.transpose() * R_d * omega_d_d;

@@ -44,6 +44,8 @@ void validate(const WaveParams& p) {
           "gravity_mps2 must be finite and > 0, got " + std::to_string(p.gravity_mps2));
   require(std::isfinite(p.ramp_s) && p.ramp_s >= 0.0,
           "ramp_s must be finite and >= 0, got " + std::to_string(p.ramp_s));
+  require(std::isfinite(p.ramp_start_s),
+          "ramp_start_s must be finite, got " + std::to_string(p.ramp_start_s));
 }
 
 double pierson_moskowitz(double omega, double omega_p, double g) {
@@ -138,8 +140,9 @@ WaveField WaveField::calm() {
 
 double WaveField::ramp(double t) const {
   if (params_.ramp_s <= 0.0) return 1.0;
-  if (!(t > 0.0)) return 0.0;
-  const double u = t / params_.ramp_s;
+  const double tr = t - params_.ramp_start_s;
+  if (!(tr > 0.0)) return 0.0;
+  const double u = tr / params_.ramp_s;
   if (u >= 1.0) return 1.0;
   return u * u * u * (10.0 + u * (-15.0 + 6.0 * u));
 }
@@ -197,7 +200,7 @@ SurfaceSample WaveField::sample(const Eigen::Vector2d& p_w, double t) const {
     return out;
   }
   const double r = ramp(t);
-  const double r_dot = ramp_rate(t, params_.ramp_s);
+  const double r_dot = ramp_rate(t - params_.ramp_start_s, params_.ramp_s);
   if (r == 0.0 && r_dot == 0.0) return out;  // before the ramp starts: still water
 
   Eigen::Vector2d x0 = p_w;

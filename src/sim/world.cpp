@@ -57,32 +57,19 @@ std::uint64_t stream_seed(std::uint64_t seed, std::uint64_t stream) {
   return z ^ (z >> 31);
 }
 
+sea::WaveParams seeded_waves(const Scenario& s, std::uint64_t seed, double t_start_s) {
+  sea::WaveParams w = s.waves;
+  w.phase_seed = stream_seed(seed, kWaves);
+  w.ramp_start_s = t_start_s;
+  return w;
+}
+
 namespace {
 
 constexpr double kRadToDeg = 180.0 / std::numbers::pi;
 
-/// Random streams of a run.
-enum Stream : std::uint64_t {
-  kWaves = 1,
-  kUsvGnss,
-  kUsvImu,
-  kLink,
-  kAprilTag,
-  kUvdar,
-  kOdometry,
-  kUavImu,
-  kRangeFinder,
-  kFlight,
-};
-
 int steps_per(double rate_hz, double dt_s) {
   return std::max(1, static_cast<int>(std::lround(1.0 / (rate_hz * dt_s))));
-}
-
-sea::WaveParams seeded_waves(const Scenario& s, std::uint64_t seed) {
-  sea::WaveParams w = s.waves;
-  w.phase_seed = stream_seed(seed, kWaves);
-  return w;
 }
 
 FlightSimParams flight_params(const Scenario& s) {
@@ -250,7 +237,7 @@ struct World::Impl {
         n_trace(steps_per(s.rates.trace_hz, s.flight.dt_s)),
         n_autopilot(
             std::max(1, static_cast<int>(std::lround(s.boat.autopilot_period_s / s.usv.dt_s)))),
-        waves(seeded_waves(s, sd)),
+        waves(seeded_waves(s, sd, -s.usv_history_s)),
         boat(s.usv, waves, s.boat.current),
         autopilot(s.boat.autopilot, s.usv),
         hull_box(HullBox::from_usv(s.usv, s.flight.contact.deck.max_penetration_m)),

@@ -7,8 +7,9 @@
 /// Position loop (gains are accelerations per metre, i.e. already divided by the mass):
 ///   a_fb = -Kp e_p - Kv e_v - Ki \int e_p,   e_p = p - p_d, e_v = v - v_d
 ///   f_d  = m (a_fb + a_d + g e3)                               (Lee eq. 11)
-/// The tilt of f_d from e3 is limited to max_tilt_rad by shrinking its horizontal
-/// part (the vertical part has priority), and the collective thrust
+/// The vertical part of f_d is at least min_vertical_thrust_ratio m g, the tilt of f_d
+/// from e3 is limited to max_tilt_rad by shrinking its horizontal part (the vertical
+/// part has priority), and the collective thrust
 ///   T = f_d . (R e3)                                             (Lee eq. 13)
 /// is clamped to [thrust_min_n, thrust_max_n].
 /// Desired attitude R_d = [b1d b2d b3d] with b3d = f_d/|f_d| and b1d in the
@@ -44,6 +45,14 @@ struct Se3ControllerParams {
   /// (91.6 and 610.7 rad/s, DESIGN.md §3) with 10 % of the top kept for attitude.
   double thrust_min_n = 2.245;
   double thrust_max_n = 89.8;
+  /// Smallest vertical part of f_d as a fraction of the weight m g: the controller never
+  /// asks for more than (1 - ratio) g of downward acceleration, so the collective stays
+  /// where the rotors can still make roll and pitch torques and b3d stays well defined
+  /// (and so does the jerk feed-forward, which divides by the thrust). Without it a plan
+  /// that brakes a 2 m/s climb asked for -7.5 m/s^2, the tilt ran away past 90 deg and the
+  /// UAV fell into the sea (drift-moderate campaign run 47). 0.3 is PX4's MPC_THR_MIN
+  /// default (12 % of full thrust) for this UAV: 0.12 x 89.8 N = 0.31 m g.
+  double min_vertical_thrust_ratio = 0.3;
   bool use_rate_feedforward = true;  ///< add omega_d from the jerk and heading rate
   /// Bound on the magnitude of the commanded body rates [rad/s].
   double max_body_rate_radps = 6.0;

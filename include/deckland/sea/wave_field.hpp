@@ -65,9 +65,11 @@ struct WaveParams {
   /// gain is chosen so that the peak (n = 0) component has amplitude amplitude_m.
   double gain = 0.0;
   double gravity_mps2 = 9.81;  ///< [m/s^2]
-  /// Start-up ramp: amplitudes scale by r(t) = smootherstep(t / ramp_s) (C2, 0 for
-  /// t <= 0, 1 for t >= ramp_s). 0 disables the ramp (r = 1 at all t) [s].
+  /// Start-up ramp: amplitudes scale by r(t) = smootherstep((t - ramp_start_s) / ramp_s)
+  /// (C2, 0 for t <= ramp_start_s, 1 for t >= ramp_start_s + ramp_s). 0 disables the
+  /// ramp (r = 1 at all t) [s].
   double ramp_s = 0.0;
+  double ramp_start_s = 0.0;  ///< time at which the ramp begins [s]
   std::uint64_t phase_seed = 0;  ///< seed of the random per-component phases
 };
 

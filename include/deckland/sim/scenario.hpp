@@ -187,7 +187,15 @@ struct Scenario {
   StartPhase start_phase = StartPhase::kFull;
 
   /// Moderate sea of §5.4: CWR, A = 0.5 m, T = 5 s (sea::sea_state_preset(kModerate)).
-  sea::WaveParams waves{};
+  /// The boat starts at its still-water rest state at t = -usv_history_s, and the sea
+  /// ramps up over the first ramp_s = 20 s of that history (the World sets ramp_start_s):
+  /// dropped at full amplitude onto whatever wave was there, 2 of 100 drift-moderate
+  /// starts capsized the boat (measured, campaign runs 13 and 56).
+  sea::WaveParams waves = [] {
+    sea::WaveParams w;
+    w.ramp_s = 20.0;
+    return w;
+  }();
   usv::UsvParams usv{};
   BoatMission boat{};
 

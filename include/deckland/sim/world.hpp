@@ -193,6 +193,26 @@ RunResult run_landing(const Scenario& scenario, std::uint64_t seed, TraceSink* s
 /// The seed of one random stream of a run (SplitMix64 of seed and stream id).
 std::uint64_t stream_seed(std::uint64_t seed, std::uint64_t stream);
 
+/// The random streams of a run. Tools that rebuild part of the world (`deckland estimate`)
+/// use the same ids, so one seed gives the same sea and the same boat sensors.
+enum Stream : std::uint64_t {
+  kWaves = 1,
+  kUsvGnss,
+  kUsvImu,
+  kLink,
+  kAprilTag,
+  kUvdar,
+  kOdometry,
+  kUavImu,
+  kRangeFinder,
+  kFlight,
+  kWander = 101,  ///< `deckland estimate`'s UAV wander
+};
+
+/// The run's sea: the scenario's waves with the run's phases, ramping up from the start
+/// of the boat's history at t_start_s (Scenario::waves).
+sea::WaveParams seeded_waves(const Scenario& s, std::uint64_t seed, double t_start_s);
+
 /// The world, stepwise (tests and tools); run_landing() is World(s, seed).run(sink).
 class World {
  public:

@@ -237,6 +237,38 @@ TEST(WaveField, PmsSamplesPiersonMoskowitz) {
   }
 }
 
+TEST(WaveField, RampStartCanBeBeforeZero) {
+  // The World ramps the sea from the start of the boat's history (t = -60 s).
+  WaveParams p = steep_field(0.5);
+  p.ramp_s = 20.0;
+  p.ramp_start_s = -60.0;
+  const WaveField early(p);
+  const Eigen::Vector2d q(3.0, -1.0);
+  EXPECT_EQ(early.ramp(-61.0), 0.0);
+  EXPECT_NEAR(early.ramp(-50.0), 0.5, 1e-12);
+  EXPECT_EQ(early.ramp(-40.0), 1.0);
+  EXPECT_EQ(early.ramp(0.0), 1.0);
+  EXPECT_EQ(early.sample(q, -65.0).elevation_m, 0.0);
+  // After its ramp the field is the unramped one.
+  p.ramp_s = 0.0;
+  p.ramp_start_s = 0.0;
+  const WaveField full(p);
+  EXPECT_EQ(early.elevation(q, -30.0), full.elevation(q, -30.0));
+  // The vertical velocity carries the ramp's rate, shifted with it (q = 0: the surface
+  // point does not move horizontally, so vz is the elevation's rate at a fixed point).
+  WaveParams lin = steep_field(0.0);
+  lin.ramp_s = 20.0;
+  lin.ramp_start_s = -60.0;
+  const WaveField early_lin(lin);
+  const double h = 1e-5;
+  const double vz_num =
+      (early_lin.elevation(q, -50.0 + h) - early_lin.elevation(q, -50.0 - h)) / (2 * h);
+  EXPECT_NEAR(early_lin.sample(q, -50.0).velocity_w.z(), vz_num, 1e-5);
+  p.ramp_s = 20.0;
+  p.ramp_start_s = std::numeric_limits<double>::infinity();
+  EXPECT_THROW(WaveField{p}, std::invalid_argument);
+}
+
 TEST(WaveField, RampStartsStillAndIsSmooth) {
   WaveParams p = steep_field(0.5);
   p.ramp_s = 20.0;
