@@ -212,16 +212,9 @@ nlohmann::json run_estimate(const sim::Scenario& scenario, const EstimateOptions
   require(opt.visual_window_s > 0.0, "the visual window must be > 0");
   const double t0 = -static_cast<double>(n_history) * dt;
 
-  // The estimator. GNSS reports its total accuracy (bias included) while the filter models
-  // the bias as a state: the white part is the receiver's, from the scenario's GNSS model.
-  estimation::UsvEstimatorParams est_params = sc.estimator;
+  // The estimator, as the closed loop's (white GNSS and heading noise from the sensors).
+  estimation::UsvEstimatorParams est_params = sc.run_estimator_params();
   if (opt.estimator_dt_s) est_params.dt_s = *opt.estimator_dt_s;
-  if (est_params.gnss_white_std_h_m <= 0.0) {
-    est_params.gnss_white_std_h_m = sc.usv_gnss.sigma_white_h_m;
-  }
-  if (est_params.gnss_white_std_v_m <= 0.0) {
-    est_params.gnss_white_std_v_m = sc.usv_gnss.sigma_white_v_m;
-  }
 
   const sea::WaveField waves(sim::seeded_waves(sc, opt.seed, t0));
   usv::Usv boat(sc.usv, waves, sc.boat.current);

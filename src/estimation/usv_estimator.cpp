@@ -26,7 +26,8 @@ constexpr std::array<int, 9> kGnssPosIdx{
 constexpr std::array<int, 9> kGnssVelIdx{sidx::kVx,       sidx::kVy,        sidx::kVz,
                                          sidx::kRoll,     sidx::kPitch,     sidx::kYaw,
                                          sidx::kRollRate, sidx::kPitchRate, sidx::kYawRate};
-constexpr std::array<int, 3> kImuAttIdx{sidx::kRoll, sidx::kPitch, sidx::kYaw};
+constexpr std::array<int, 4> kImuAttIdx{sidx::kRoll, sidx::kPitch, sidx::kYaw,
+                                        sidx::kHeadingBias};
 constexpr std::array<int, 9> kImuRateIdx{sidx::kRoll,     sidx::kPitch,        sidx::kYaw,
                                          sidx::kRollRate, sidx::kPitchRate,    sidx::kYawRate,
                                          sidx::kGyroBias, sidx::kGyroBias + 1, sidx::kGyroBias + 2};
@@ -186,6 +187,9 @@ UsvEstimator::UsvEstimator(const UsvEstimatorParams& p) : params_(p), identifier
   if (!p.r_b_pad.allFinite()) bad("r_b_pad must be finite");
   if (!(p.specific_force_model_std_mps2 >= 0.0)) bad("specific_force_model_std_mps2 must be >= 0");
   if (!(p.gravity_mps2 > 0.0)) bad("gravity_mps2 must be > 0");
+  if (!(p.imu_heading_white_std_rad >= 0.0) || !std::isfinite(p.imu_heading_white_std_rad)) {
+    throw std::invalid_argument("UsvEstimatorParams.imu_heading_white_std_rad must be >= 0");
+  }
   if (!(p.gnss_white_std_h_m >= 0.0) || !(p.gnss_white_std_v_m >= 0.0) ||
       !std::isfinite(p.gnss_white_std_h_m) || !std::isfinite(p.gnss_white_std_v_m))
     bad("gnss_white_std_*_m must be finite and >= 0");
@@ -232,6 +236,7 @@ StateMatrix UsvEstimator::initial_covariance() const {
   d(sidx::kGnssBias) = d(sidx::kGnssBias + 1) = sq(p.model.gnss_bias_std_h_m);
   d(sidx::kGnssBias + 2) = sq(p.model.gnss_bias_std_v_m);
   for (int i = 0; i < 3; ++i) d(sidx::kGyroBias + i) = sq(p.init_gyro_bias_std_radps);
+  d(sidx::kHeadingBias) = sq(p.model.heading_bias_std_rad);
   StateMatrix P = d.asDiagonal();
   StateVector x = StateVector::Zero();
   for (int k = 0; k < kMaxOscillators; ++k) init_oscillator(p.model, freq_, x, P, k);
@@ -534,12 +539,21 @@ void UsvEstimator::apply(Entry& e) {
   } else if (const auto* imu = std::get_if<sensing::UsvImuMeasurement>(&e.m)) {
     if (imu->euler_w_b.allFinite()) {
       const Eigen::Matrix3d R_meas = math::rotation_from_euler(imu->euler_w_b);
+      // The reported heading accuracy includes the bias, which is a state here.
+      Eigen::Matrix3d R_att = imu->cov_att_w;
+      if (params_.imu_heading_white_std_rad > 0.0) {
+        R_att.row(2).setZero();
+        R_att.col(2).setZero();
+        R_att(2, 2) = params_.imu_heading_white_std_rad * params_.imu_heading_white_std_rad;
+      }
       update<3>(
           Channel::kImuAttitude, e, 0,
           [&](const StateVector& x) -> Eigen::Vector3d {
-            return log_so3(R_meas * math::rotation_from_euler(euler(x)).transpose());
+            // The AHRS attitude is the true one turned by its heading bias about W's z.
+            return log_so3(R_meas * math::rotation_from_euler(euler(x)).transpose()) -
+                   Eigen::Vector3d(0.0, 0.0, x(sidx::kHeadingBias));
           },
-          kImuAttIdx.data(), 3, imu->cov_att_w);
+          kImuAttIdx.data(), 4, R_att);
     }
     if (imu->omega_b.allFinite()) {
       update<3>(

@@ -115,6 +115,8 @@ BlockModel<kRestBlock> rest_block(const UsvModelParams& p) {
     m.Qc(2 + i, 2 + i) = 2.0 * sigma * sigma / tau;  // stationary variance sigma^2
     m.Qc(5 + i, 5 + i) = p.gyro_bias_rw_psd;
   }
+  m.A(8, 8) = -1.0 / p.heading_bias_tau_s;
+  m.Qc(8, 8) = 2.0 * p.heading_bias_std_rad * p.heading_bias_std_rad / p.heading_bias_tau_s;
   return m;
 }
 
@@ -137,6 +139,9 @@ void validate(const UsvModelParams& p) {
     bad("gnss_bias_std_*_m must be finite and >= 0");
   if (!std::isfinite(p.gyro_bias_rw_psd) || p.gyro_bias_rw_psd < 0.0)
     bad("gyro_bias_rw_psd must be finite and >= 0");
+  if (!(p.heading_bias_tau_s > 0.0) || !std::isfinite(p.heading_bias_tau_s) ||
+      !std::isfinite(p.heading_bias_std_rad) || p.heading_bias_std_rad < 0.0)
+    bad("heading_bias_tau_s must be > 0 and heading_bias_std_rad finite and >= 0");
 }
 
 DiscreteModel discretize(const UsvModelParams& p, const WaveFrequencies& freq, double dt) {

@@ -64,6 +64,14 @@ estimation::UsvEstimatorParams Scenario::paper_estimator_params() {
   return p;
 }
 
+estimation::UsvEstimatorParams Scenario::run_estimator_params() const {
+  estimation::UsvEstimatorParams p = estimator;
+  if (p.gnss_white_std_h_m <= 0.0) p.gnss_white_std_h_m = usv_gnss.sigma_white_h_m;
+  if (p.gnss_white_std_v_m <= 0.0) p.gnss_white_std_v_m = usv_gnss.sigma_white_v_m;
+  if (p.imu_heading_white_std_rad <= 0.0) p.imu_heading_white_std_rad = usv_imu.sigma_att_white_rad;
+  return p;
+}
+
 mission::MissionParams Scenario::paper_mission_params() {
   mission::MissionParams m;
   m.flare_measurement_timeout_s = 2.5;

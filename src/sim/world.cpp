@@ -249,7 +249,7 @@ struct World::Impl {
         uvdar(s.uvdar, stream_seed(sd, kUvdar), 0.0),
         uav_imu(s.uav_imu, stream_seed(sd, kUavImu)),
         range_finder(s.range_finder, stream_seed(sd, kRangeFinder)),
-        est(s.estimator),
+        est(s.run_estimator_params()),
         feasibility(s.feasibility),
         msm(mission_params(s)),
         detector(touchdown_params(s)),

@@ -14,10 +14,9 @@
 /// attitude is that of a multirotor producing the follower's acceleration. The UAV
 /// odometry, AprilTag and UVDAR models of the scenario run on it; every measurement is
 /// fed to the estimator when it arrives (t_arrival), at the world's mission rate.
-/// The estimator is the scenario's; where it leaves gnss_white_std_h_m / _v_m at 0 (the
-/// scenario files have no key for them) they are set to the GNSS model's white noise
-/// (UsvGnssParams::sigma_white_*), since the filter models the GNSS bias as a state and the
-/// receiver's reported accuracy includes it.
+/// The estimator is the closed loop's, sim::Scenario::run_estimator_params(): the white
+/// parts of the GNSS and AHRS heading noise come from the sensor models, since the filter
+/// carries both biases as states and the sensors' reported accuracy includes them.
 ///
 /// Metrics, over t in [0, duration]:
 /// - the boat's motion (heave of the CoG, roll, pitch, speed over ground);

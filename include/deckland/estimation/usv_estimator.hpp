@@ -137,6 +137,10 @@ struct UsvEstimatorParams {
   /// reported covariance (conservative: the bias is then counted twice).
   double gnss_white_std_h_m = 0.0;
   double gnss_white_std_v_m = 0.0;
+  /// IMU (AHRS) heading noise used INSTEAD of the reported heading variance when > 0
+  /// [rad]: the heading bias is a state (UsvModelParams::heading_bias_*), so only the white
+  /// part belongs in R. 0 = use the reported covariance.
+  double imu_heading_white_std_rad = 0.0;
 
   /// Start the filter at the first valid GNSS fix after an IMU attitude has arrived
   /// (position from the fix, attitude from the latest IMU sample, everything else at its

@@ -26,7 +26,9 @@
 /// fixed in W, and a rotating frame would make the model nonlinear in yaw.
 ///
 /// Extra states beside eq. 1-3: the GNSS bias (a first-order Gauss-Markov process,
-/// DESIGN.md §8: the vertical error drifts by metres) and the gyro bias (random walk).
+/// DESIGN.md §8: the vertical error drifts by metres), the gyro bias (random walk) and
+/// the AHRS heading bias (Gauss-Markov: a GPS-aided AHRS heading wanders ~1 deg over a
+/// minute; as white noise at 50 Hz it would be trusted far beyond its worth).
 
 #include <Eigen/Core>
 #include <array>
@@ -43,11 +45,12 @@ inline constexpr int kNumWaveDofs = 5;
 // ---- State layout --------------------------------------------------------------------
 // Horizontal DOF blocks (x, y in W):   [p, v, xi_1, xi_1_dot, ..., xi_3, xi_3_dot]        8
 // Restoring DOF blocks (z, roll, pitch): [eta, eta_dot, eta0, xi_1, xi_1_dot, ...]        9
-// Rest block: [yaw, yaw_rate, b_gnss_x, b_gnss_y, b_gnss_z, b_gyro_x, b_gyro_y, b_gyro_z]  8
+// Rest block: [yaw, yaw_rate, b_gnss_x, b_gnss_y, b_gnss_z, b_gyro_x, b_gyro_y, b_gyro_z,
+//              b_heading]                                                                 9
 inline constexpr int kHorizontalBlock = 2 + kOscStates;
 inline constexpr int kRestoringBlock = 3 + kOscStates;
-inline constexpr int kRestBlock = 8;
-inline constexpr int kNs = 2 * kHorizontalBlock + 3 * kRestoringBlock + kRestBlock;  ///< 51
+inline constexpr int kRestBlock = 9;
+inline constexpr int kNs = 2 * kHorizontalBlock + 3 * kRestoringBlock + kRestBlock;  ///< 52
 
 using StateVector = Eigen::Matrix<double, kNs, 1>;
 using StateMatrix = Eigen::Matrix<double, kNs, kNs>;
@@ -64,8 +67,9 @@ inline constexpr int kPitch = kRoll + kRestoringBlock, kPitchRate = kPitch + 1,
 inline constexpr int kRest = kPitch + kRestoringBlock;
 inline constexpr int kYaw = kRest, kYawRate = kRest + 1;
 inline constexpr int kGnssBias = kRest + 2;  ///< 3 states, W frame
-inline constexpr int kGyroBias = kRest + 5;  ///< 3 states, B frame
-static_assert(kGyroBias + 3 == kNs);
+inline constexpr int kGyroBias = kRest + 5;    ///< 3 states, B frame
+inline constexpr int kHeadingBias = kRest + 8;  ///< AHRS heading error about W's z [rad]
+static_assert(kHeadingBias + 1 == kNs);
 }  // namespace sidx
 
 /// First state (eta) of a wave DOF's block, its block size and its first oscillator state.
@@ -140,6 +144,10 @@ struct UsvModelParams {
   /// Gyro bias random walk PSD [rad^2/s^3]: (4e-5 rad/s/sqrt(s))^2, an in-run bias
   /// stability of order 10 deg/h (MEMS AHRS, e.g. Moog Crossbow NAV440 datasheet).
   double gyro_bias_rw_psd = 1.6e-9;
+  /// AHRS heading bias: Gauss-Markov, 1.5 deg over 60 s (Moog Crossbow NAV440: 0.75-1.0
+  /// deg rms heading; the sensor model's sensing::UsvImuParams::att_yaw_bias).
+  double heading_bias_std_rad = 1.5 * 3.14159265358979323846 / 180.0;
+  double heading_bias_tau_s = 60.0;
 
   bool operator==(const UsvModelParams&) const = default;
 };

@@ -264,6 +264,12 @@ struct Scenario {
   /// The estimator defaults with the boat's pad lever arm (usv::PadParams) and still-water
   /// CoG height (hydrostatic rest state of usv::UsvParams{}).
   static estimation::UsvEstimatorParams paper_estimator_params();
+  /// The estimator the run uses: `estimator`, with the white parts of the GNSS position
+  /// and AHRS heading noise taken from this scenario's sensor models where it leaves them
+  /// 0. The sensors report their total accuracy, bias included, while the filter carries
+  /// both biases as states; counting a bias again as white noise at 5-50 Hz would make the
+  /// filter trust a slowly wandering error as if it averaged out.
+  estimation::UsvEstimatorParams run_estimator_params() const;
   /// mission::MissionParams with flare_measurement_timeout_s = 2.5 s. The flare starts at
   /// 1 m above the deck (flare_height_m), where neither visual sensor can see the pad any
   /// more: the 1 m AprilTag fills the 42 deg vertical field of view of the D435 below
