@@ -132,6 +132,8 @@ RunSea run_sea(const nlohmann::json& run, const std::string& source) {
   };
   RunSea out;
   out.ramp_s = number(w, "ramp_s", "waves");
+  // run.json files written before the ramp could start in the history have no key.
+  out.ramp_start_s = w.contains("ramp_start_s") ? number(w, "ramp_start_s", "waves") : 0.0;
   if (!w.contains("components") || !w["components"].is_array()) {
     throw ConfigError(fmt::format("{}: waves.components: expected an array", source));
   }
@@ -285,6 +287,7 @@ nlohmann::json replay_data(const nlohmann::json& run, const std::string& run_sou
                           {"phase_rad", c.phase_rad}});
   }
   nlohmann::json sea_json = {{"ramp_s", rs.ramp_s},
+                             {"ramp_start_s", rs.ramp_start_s},
                              {"components", components},
                              {"source", "run.json waves (the components the world used)"}};
 

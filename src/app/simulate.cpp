@@ -221,11 +221,12 @@ nlohmann::json waves_json(const sea::WaveField& field) {
   const sea::WaveParams& p = field.params();
   return {{"model", p.model == sea::SpectrumModel::kCwr ? "cwr" : "pms"},
           {"ramp_s", p.ramp_s},
+          {"ramp_start_s", p.ramp_start_s},
           {"gravity_mps2", p.gravity_mps2},
           {"equations",
            "eq. 27-28: x = x0 - r(t) sum q_i d_i A_i sin(theta_i), zeta = r(t) sum A_i "
            "cos(theta_i), theta_i = k_i d_i . x0 - omega_i t + phase_i, r(t) = "
-           "smootherstep(t / ramp_s) (1 if ramp_s = 0)"},
+           "smootherstep((t - ramp_start_s) / ramp_s) (1 if ramp_s = 0)"},
           {"components", comps}};
 }
 

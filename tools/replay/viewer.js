@@ -67,8 +67,9 @@
   var comps = SEA.components;
   function ramp(t) {
     if (!(SEA.ramp_s > 0)) return 1;
-    if (!(t > 0)) return 0;
-    var u = t / SEA.ramp_s;
+    var tr = t - (SEA.ramp_start_s || 0);
+    if (!(tr > 0)) return 0;
+    var u = tr / SEA.ramp_s;
     return u >= 1 ? 1 : u * u * u * (10 + u * (-15 + 6 * u));
   }
   // Elevation at the horizontal point p for a sea without steepness (x0 = p exactly).

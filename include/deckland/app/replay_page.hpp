@@ -25,6 +25,7 @@ inline constexpr std::string_view kDebianOrbitControlsJs =
 struct RunSea {
   std::vector<sea::WaveComponent> components;
   double ramp_s = 0.0;
+  double ramp_start_s = 0.0;  ///< the ramp begins here (the boat's history start) [s]
 };
 /// @throws ConfigError naming `source` for a missing "waves" (a run.json of an older
 ///         deckland: the message says to run deckland simulate again) or a malformed key.

@@ -70,9 +70,10 @@ std::vector<std::map<std::string, std::string>> read_csv(const fs::path& p,
 Eigen::Vector3d displaced_from_json(const nlohmann::json& waves, const Eigen::Vector2d& x0,
                                     double t) {
   const double ramp_s = waves["ramp_s"].get<double>();
+  const double ramp_start_s = waves["ramp_start_s"].get<double>();
   double r = 1.0;
   if (ramp_s > 0.0) {
-    const double u = std::clamp(t / ramp_s, 0.0, 1.0);
+    const double u = std::clamp((t - ramp_start_s) / ramp_s, 0.0, 1.0);
     r = u * u * u * (10.0 + u * (-15.0 + 6.0 * u));
   }
   Eigen::Vector3d p(x0.x(), x0.y(), 0.0);
@@ -231,8 +232,11 @@ TEST_F(SimulateOutputs, RunJsonWavesReproduceTheWorldsSea) {
   bool steep = false;
   for (const auto& c : w["components"]) steep = steep || c["steepness"].get<double>() > 0.05;
   EXPECT_TRUE(steep) << "the test needs the inversion of eq. 27";
+  // The sea ramps up from the start of the boat's history.
+  const double t_ramp = -loaded_->scenario.usv_history_s;
+  EXPECT_DOUBLE_EQ(w["ramp_start_s"].get<double>(), t_ramp);
   // Elevation at points and times, during and after the ramp, before t = 0 (history).
-  for (const double t : {-3.0, 0.0, 4.3, 11.0, 25.7, 60.2}) {
+  for (const double t : {t_ramp + 1.5, t_ramp + 9.7, t_ramp + 19.0, -3.0, 0.0, 4.3, 25.7}) {
     for (const Eigen::Vector2d& p :
          {Eigen::Vector2d(0.0, 0.0), Eigen::Vector2d(13.5, -7.25), Eigen::Vector2d(-40.0, 22.0)}) {
       const sea::SurfaceSample s = field.sample(p, t);

@@ -89,9 +89,24 @@ TEST(Se3Controller, ThrustSaturatesExplicitly) {
   Reference down;
   down.a_w = Eigen::Vector3d(0, 0, -30.0);
   out = c.update(x, down, 0.01);
-  EXPECT_TRUE(out.status.thrust_saturated);
-  EXPECT_DOUBLE_EQ(out.thrust_n, c.params().thrust_min_n);
+  // A 3 g dive is not asked for: the vertical force stays at min_vertical_thrust_ratio m g.
+  const Se3ControllerParams& p = c.params();
+  EXPECT_TRUE(out.status.tilt_limited);
+  EXPECT_NEAR(out.thrust_n, p.min_vertical_thrust_ratio * p.mass_kg * p.gravity_mps2, 1e-9);
   EXPECT_GT(out.R_w_d(2, 2), 0.0);  // never asks to flip over
+  // A dive with a sideways request keeps that floor and stays within the tilt limit.
+  down.a_w = Eigen::Vector3d(20.0, 0, -30.0);
+  out = c.update(x, down, 0.01);
+  EXPECT_NEAR(out.f_d_w.z(), p.min_vertical_thrust_ratio * p.mass_kg * p.gravity_mps2, 1e-9);
+  EXPECT_GE(out.R_w_d(2, 2), std::cos(p.max_tilt_rad) - 1e-12);
+  // Without the floor, the clamp to thrust_min_n is explicit.
+  Se3ControllerParams no_floor = no_integral();
+  no_floor.min_vertical_thrust_ratio = 0.0;
+  Se3Controller c2(no_floor);
+  down.a_w = Eigen::Vector3d(0, 0, -30.0);
+  out = c2.update(x, down, 0.01);
+  EXPECT_TRUE(out.status.thrust_saturated);
+  EXPECT_DOUBLE_EQ(out.thrust_n, no_floor.thrust_min_n);
 }
 
 TEST(Se3Controller, RateFeedforwardMatchesNumericalDerivativeOfDesiredAttitude) {

@@ -69,8 +69,11 @@ std::vector<double> run_once(std::uint64_t seed, double duration, bool latency) 
     const Eigen::Vector3d omega_b = math::body_rate_from_euler_rate(cog.euler, cog.euler_rate) +
                                     x_true.segment<3>(sidx::kGyroBias);
     const Eigen::Vector3d p_pad = cog.p_w + math::rotation_from_euler(cog.euler) * params.r_b_pad;
+    // The AHRS heading carries its bias (a turn about W's z adds to the ZYX yaw).
+    const Eigen::Vector3d euler_ahrs =
+        cog.euler + Eigen::Vector3d(0.0, 0.0, x_true(sidx::kHeadingBias));
     pending.push_back(
-        {t + lat_imu, test::make_imu(t, lat_imu, cog.euler, omega_b, cov_att, cov_rate, noise)});
+        {t + lat_imu, test::make_imu(t, lat_imu, euler_ahrs, omega_b, cov_att, cov_rate, noise)});
     if (k % 10 == 0) {
       pending.push_back(
           {t + lat_gnss, test::make_gnss(t, lat_gnss, cog.p_w, x_true.segment<3>(sidx::kGnssBias),
@@ -107,7 +110,9 @@ std::vector<double> run_once(std::uint64_t seed, double duration, bool latency) 
 }
 
 void check_consistency(bool latency) {
-  const int runs = 24;
+  // 48 runs: with 24 the checkpoint fraction of one seed set varied from 75 % to 100 %
+  // between seed sets (the checkpoints of one run are correlated).
+  const int runs = 48;
   const double duration = 20.0;
   std::vector<std::vector<double>> all;
   for (int r = 0; r < runs; ++r) all.push_back(run_once(1000 + r, duration, latency));
