@@ -58,6 +58,7 @@ void load_replay_config(const std::string& path, ReplayConfig& cfg) {
   land.number("flare_height_m", cfg.flare_height_m, 0.0, 20.0);
   land.boolean("tilt_consistent_reference", cfg.tilt_consistent_reference);
   land.number("alignment_time_s", cfg.alignment_time_s, 0.01, 2.0);
+  land.number("guide_accel_mps2", cfg.guide_accel_mps2, 0.01, 100.0);
   land.finish();
   root.finish();
 }

@@ -9,6 +9,7 @@
 
 #include "deckland/math/rotation.hpp"
 #include "deckland/mpc/tilt_alignment.hpp"
+#include "deckland/planner/approach_guide.hpp"
 #include "deckland/uav/dynamics.hpp"
 
 namespace deckland::app {
@@ -155,27 +156,29 @@ ReplayResult run_replay(const DeckRecording& deck, const ReplayConfig& cfg) {
     in.flare = flare;
     in.d = d;
     in.over_pad = over_pad(cfg, x, deck_now);
-    // The guide height h starts at the current feet height and falls at v_la down to the
-    // flare height, then at v_fa. It is not clamped at the deck: z and vz references stay
-    // consistent (both v_fa relative to the deck) through the contact, so the UAV arrives
-    // at the approach speed instead of hovering just above the deck.
-    double h = d;
-    std::array<double, kN> feet_height{};
+    // The approach guide (planner/approach_guide.hpp) from the feet's height and vertical
+    // speed relative to the deck. It is not floored at the deck: z and vz references stay
+    // consistent (both approaching relative to the deck) through the contact, so the UAV
+    // arrives at the approach speed instead of hovering just above the deck.
+    planner::ApproachGuideParams gp;
+    gp.v_la_mps = cfg.v_la_mps;
+    gp.v_fa_mps = cfg.v_fa_mps;
+    gp.flare_height_m = cfg.flare_height_m;
+    gp.accel_mps2 = cfg.guide_accel_mps2;
+    const planner::ApproachGuide guide =
+        planner::approach_guide(d, x(idx::kVz) - deck_now(idx::kVz), flare, gp);
     for (int k = 1; k <= kN; ++k) {
       const math::Vector12& dk = deck.x[static_cast<std::size_t>(std::min(row + k, last))];
-      const double v = (!flare && h > cfg.flare_height_m) ? cfg.v_la_mps : cfg.v_fa_mps;
-      h -= v * mpc::kStepS;
       math::Vector12 r = dk;
       r.segment<3>(idx::kX) += deck_normal(dk) * u.landing_gear_height_m;
-      r(idx::kZ) += h;
-      r(idx::kVz) -= v;
+      r(idx::kZ) += guide.feet_height_m[static_cast<std::size_t>(k - 1)];
+      r(idx::kVz) += guide.rate_mps[static_cast<std::size_t>(k - 1)];
       in.reference[static_cast<std::size_t>(k - 1)] = r;
-      feet_height[static_cast<std::size_t>(k - 1)] = h;
     }
     // With FAA, the reference the alignment can fly (tilt_alignment.hpp); otherwise, and
     // while the touchdown is beyond the horizon, Descent asks for a level attitude.
     const bool aligned = cfg.faa && cfg.tilt_consistent_reference &&
-                         mpc::align_reference_with_tilt(in.reference, feet_height,
+                         mpc::align_reference_with_tilt(in.reference, guide.feet_height_m,
                                                         cfg.alignment_time_s, u.gravity_mps2);
     if (!flare && !aligned) {
       for (math::Vector12& r : in.reference) {

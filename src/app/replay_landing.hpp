@@ -53,6 +53,7 @@ struct ReplayConfig {
   /// paper's reference (pad position with the deck's attitude) for comparison.
   bool tilt_consistent_reference = true;
   double alignment_time_s = 0.5;  ///< tilt alignment before touchdown (tilt_alignment.hpp)
+  double guide_accel_mps2 = 2.0;  ///< approach guide's speed change (approach_guide.hpp)
   PlantKind plant = PlantKind::kLinear;
   int start_row = 183;
   double start_height_m = 5.0;

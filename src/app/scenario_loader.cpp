@@ -419,6 +419,7 @@ void visit_planner(V& v, planner::PlannerParams& p) {
   m.number("flare_approach_velocity_mps", p.flare_approach_velocity_mps, 0.01, 10.0);
   m.boolean("tilt_consistent_reference", p.tilt_consistent_reference);
   m.number("alignment_time_s", p.alignment_time_s, 0.01, 2.0);
+  m.number("guide_accel_mps2", p.guide_accel_mps2, 0.01, 20.0);
   m.number("navigation_rate_hz", p.navigation_rate_hz, 0.1, 1000.0);
   m.number("follow_rate_hz", p.follow_rate_hz, 0.1, 1000.0);
   m.number("approach_speed_mps", p.approach_speed_mps, 0.01, 50.0);

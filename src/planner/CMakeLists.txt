@@ -1,3 +1,4 @@
-deckland_module(planner SOURCES deck_prediction.cpp trajectory_generator.cpp
+deckland_module(planner SOURCES deck_prediction.cpp approach_guide.cpp trajectory_generator.cpp
                 DEPS deckland::mpc deckland::mission deckland::math)
-deckland_test(planner_test SOURCES test/trajectory_generator_test.cpp DEPS deckland::planner)
+deckland_test(planner_test SOURCES test/trajectory_generator_test.cpp test/approach_guide_test.cpp
+              DEPS deckland::planner)

@@ -1,5 +1,6 @@
 #include "deckland/planner/trajectory_generator.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -7,6 +8,7 @@
 
 #include "deckland/math/rotation.hpp"
 #include "deckland/mpc/tilt_alignment.hpp"
+#include "deckland/planner/approach_guide.hpp"
 
 namespace deckland::planner {
 namespace {
@@ -76,6 +78,7 @@ void PlannerParams::validate() const {
   positive(pad_half_width_m, "pad_half_width_m");
   positive(flare_height_m, "flare_height_m");
   positive(alignment_time_s, "alignment_time_s");
+  positive(guide_accel_mps2, "guide_accel_mps2");
   if (!(flare_floor_m >= 0.0) || !(landing_gear_height_m >= 0.0) || !(over_pad_margin_m >= 0.0)) {
     throw std::invalid_argument(
         "PlannerParams: flare_floor_m, landing_gear_height_m and over_pad_margin_m must be >= 0");
@@ -151,13 +154,20 @@ bool TrajectoryGenerator::build_reference(const UavPlanState& uav, State state,
   const bool have_deck = deck.valid && finite(deck.at(uav.t_s));
   const double g = params_.landing_gear_height_m;
   // Descent/Flare guide height of the feet above the deck, starting at the current one.
-  double h_guide = 0.0;
   const bool landing =
       state == State::kDescent || state == State::kFlare || state == State::kLanded;
+  ApproachGuide guide;
   if (deck.valid && landing) {
-    h_guide = height_above_plane(x.p_w, deck.at(uav.t_s)) - g;
+    const math::EulerState pad_now = deck.at(uav.t_s);
+    ApproachGuideParams gp;
+    gp.v_la_mps = params_.landing_approach_velocity_mps;
+    gp.v_fa_mps = params_.flare_approach_velocity_mps;
+    gp.flare_height_m = params_.flare_height_m;
+    gp.accel_mps2 = params_.guide_accel_mps2;
+    gp.floor_m = -params_.flare_floor_m;
+    guide = approach_guide(height_above_plane(x.p_w, pad_now) - g, x.v_w.z() - pad_now.v_w.z(),
+                           state != State::kDescent, gp);
   }
-  std::array<double, mpc::kHorizon> guide_feet_height{};
   for (int i = 0; i < mpc::kHorizon; ++i) {
     const double tk = (i + 1) * mpc::kStepS;
     Vector12 r = Vector12::Zero();
@@ -222,16 +232,8 @@ bool TrajectoryGenerator::build_reference(const UavPlanState& uav, State state,
           return false;
         }
         const bool flare = state != State::kDescent;
-        const double floor = -params_.flare_floor_m;
-        // The guide height falls at v_la down to the flare height, then at v_fa
-        // (within one horizon too), relative to the predicted deck.
-        const double v_app = !flare && h_guide > params_.flare_height_m
-                                 ? params_.landing_approach_velocity_mps
-                                 : params_.flare_approach_velocity_mps;
-        h_guide = std::max(h_guide - v_app * mpc::kStepS, floor);
-        const double h = h_guide;
-        guide_feet_height[static_cast<std::size_t>(i)] = h;
-        const double vz_rel = h > floor ? -v_app : 0.0;
+        const double h = guide.feet_height_m[static_cast<std::size_t>(i)];
+        const double vz_rel = guide.rate_mps[static_cast<std::size_t>(i)];
         if (flare) {
           // Full pad state (§4.3): the touchdown pose is the pad plus the landing-gear
           // height along the pad normal; the approach runs along the normal too.
@@ -256,7 +258,7 @@ bool TrajectoryGenerator::build_reference(const UavPlanState& uav, State state,
   }
   if (landing) {
     const bool aligned = params_.faa && params_.tilt_consistent_reference &&
-                         mpc::align_reference_with_tilt(ref, guide_feet_height,
+                         mpc::align_reference_with_tilt(ref, guide.feet_height_m,
                                                         params_.alignment_time_s, gravity_mps2_);
     if (state == State::kDescent && !aligned) {  // Descent: level, heading with the deck
       for (Vector12& r : ref) {

@@ -90,6 +90,12 @@ struct PlannerParams {
   /// touchdown reference"): 0.5 s keeps the attitude error near 1 deg with a drift of a
   /// few cm; 0.2 s doubles the attitude error, 0.8 s the position error.
   double alignment_time_s = 0.5;
+  /// Largest change of the guide's vertical speed [m/s^2]: the guide starts at the UAV's
+  /// vertical speed relative to the deck and turns to -v_la (then -v_fa) at this rate.
+  /// Design choice: 2 m/s^2 (0.2 g) reaches v_la in 0.5 s. Measured on drift-moderate (100
+  /// runs): the step guide gave 0.15 aborted landings per run, 1 m/s^2 0.02 (landing median
+  /// 8.01 s), 2 m/s^2 0.01 (7.94 s), the other metrics equal within their noise.
+  double guide_accel_mps2 = 2.0;
 
   /// @throws std::invalid_argument naming the first invalid field.
   void validate() const;

@@ -44,6 +44,8 @@ TEST_F(PlannerTest, DescentReferenceKeepsTheRelativeVerticalVelocity) {
   UavPlanState uav;
   uav.t_s = t;
   uav.x.p_w = deck.at(t).p_w + Eigen::Vector3d(0.2, 0.1, 3.4);
+  // Already descending at v_la relative to the deck (the guide starts at the UAV's speed).
+  uav.x.v_w = deck.at(t).v_w - Eigen::Vector3d(0, 0, params_.landing_approach_velocity_mps);
   std::array<math::Vector12, mpc::kHorizon> ref{};
   ASSERT_TRUE(gen_.build_reference(uav, State::kDescent, deck, ref));
   const double h0 = gen_.feet_height_above_deck(uav.x, deck.at(t));
@@ -67,19 +69,30 @@ TEST_F(PlannerTest, DescentGuideSlowsToTheFlareSpeedBelowTheFlareHeight) {
   UavPlanState uav;
   uav.t_s = t;
   uav.x.p_w = deck.at(t).p_w + Eigen::Vector3d(0, 0, 1.65);  // feet 1.5 m above the deck
+  uav.x.v_w = deck.at(t).v_w - Eigen::Vector3d(0, 0, params_.landing_approach_velocity_mps);
   std::array<math::Vector12, mpc::kHorizon> ref{};
   ASSERT_TRUE(gen_.build_reference(uav, State::kDescent, deck, ref));
   double h_prev = gen_.feet_height_above_deck(uav.x, deck.at(t));
+  double v_prev = -params_.landing_approach_velocity_mps;
+  bool slowed = false;
   for (int i = 0; i < mpc::kHorizon; ++i) {
     const math::EulerState pad = deck.at(t + (i + 1) * mpc::kStepS);
-    const double h =
-        ref[static_cast<std::size_t>(i)](idx::kZ) - pad.p_w.z() - params_.landing_gear_height_m;
-    const double expected_v = h_prev > params_.flare_height_m + 1e-9
-                                  ? params_.landing_approach_velocity_mps
-                                  : params_.flare_approach_velocity_mps;
-    EXPECT_NEAR((h_prev - h) / mpc::kStepS, expected_v, 1e-6) << i;
+    const auto& r = ref[static_cast<std::size_t>(i)];
+    const double h = r(idx::kZ) - pad.p_w.z() - params_.landing_gear_height_m;
+    const double v = r(idx::kVz) - pad.v_w.z();  // the guide's rate relative to the deck
+    // At v_la above the flare height; below it toward v_fa at no more than guide_accel.
+    if (h_prev > params_.flare_height_m + 1e-9) {
+      EXPECT_NEAR(v, -params_.landing_approach_velocity_mps, 1e-9) << i;
+    } else {
+      EXPECT_GE(v, v_prev - 1e-9) << i;
+      EXPECT_LE(v - v_prev, params_.guide_accel_mps2 * mpc::kStepS + 1e-9) << i;
+      slowed = slowed || std::abs(v + params_.flare_approach_velocity_mps) < 1e-9;
+    }
+    EXPECT_NEAR(h, h_prev + 0.5 * (v_prev + v) * mpc::kStepS, 1e-6) << i;
     h_prev = h;
+    v_prev = v;
   }
+  EXPECT_TRUE(slowed) << "the guide reaches v_fa within the horizon";
 }
 
 TEST_F(PlannerTest, FlareReferenceIsTheFullPadStateAlongItsNormal) {
@@ -92,6 +105,7 @@ TEST_F(PlannerTest, FlareReferenceIsTheFullPadStateAlongItsNormal) {
   UavPlanState uav;
   uav.t_s = t;
   uav.x.p_w = deck.at(t).p_w + Eigen::Vector3d(0, 0, 0.6);
+  uav.x.v_w = deck.at(t).v_w - Eigen::Vector3d(0, 0, params_.flare_approach_velocity_mps);
   std::array<math::Vector12, mpc::kHorizon> ref{};
   ASSERT_TRUE(gen.build_reference(uav, State::kFlare, deck, ref));
   const double h0 = gen.feet_height_above_deck(uav.x, deck.at(t));
@@ -121,6 +135,7 @@ TEST_F(PlannerTest, AlignedFlareReferenceMeetsThePadAtTheGuidesTouchdown) {
   UavPlanState uav;
   uav.t_s = t;
   uav.x.p_w = deck.at(t).p_w + Eigen::Vector3d(0, 0, 0.62);  // feet 0.47 m up: 0.94 s to go
+  uav.x.v_w = deck.at(t).v_w - Eigen::Vector3d(0, 0, params_.flare_approach_velocity_mps);
   std::array<math::Vector12, mpc::kHorizon> aligned{}, pad{};
   ASSERT_TRUE(gen_.build_reference(uav, State::kFlare, deck, aligned));
   ASSERT_TRUE(gen_paper.build_reference(uav, State::kFlare, deck, pad));

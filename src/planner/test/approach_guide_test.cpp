@@ -1,0 +1,60 @@
+#include "deckland/planner/approach_guide.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace deckland::planner {
+namespace {
+
+constexpr double kDt = mpc::kStepS;
+
+TEST(ApproachGuide, StartsAtTheUavsSpeedAndReachesVlaAtTheSetAcceleration) {
+  ApproachGuideParams p;  // v_la 1, v_fa 0.5, flare at 1 m, 2 m/s^2
+  const ApproachGuide g = approach_guide(6.0, 0.0, false, p);
+  double v_prev = 0.0, h_prev = 6.0;
+  for (int k = 0; k < mpc::kHorizon; ++k) {
+    const double v = g.rate_mps[static_cast<std::size_t>(k)];
+    EXPECT_LE(std::abs(v - v_prev), p.accel_mps2 * kDt + 1e-12) << "stage " << k;
+    // Height and rate agree (trapezoidal integration of the rate).
+    EXPECT_NEAR(g.feet_height_m[static_cast<std::size_t>(k)], h_prev + 0.5 * (v_prev + v) * kDt,
+                1e-12);
+    v_prev = v;
+    h_prev = g.feet_height_m[static_cast<std::size_t>(k)];
+  }
+  EXPECT_NEAR(g.rate_mps[0], -0.2, 1e-12);  // one step of 2 m/s^2
+  EXPECT_NEAR(g.rate_mps[4], -1.0, 1e-12);  // v_la after 0.5 s
+  EXPECT_NEAR(g.rate_mps[19], -1.0, 1e-12);
+  // The 0.5 s ramp covers 0.25 m, then 15 steps at 1 m/s.
+  EXPECT_NEAR(g.feet_height_m[19], 6.0 - 0.25 - 1.5, 1e-9);
+}
+
+TEST(ApproachGuide, SlowsToVfaBelowTheFlareHeightAndStopsAtTheFloor) {
+  ApproachGuideParams p;
+  p.floor_m = -0.3;
+  const ApproachGuide g = approach_guide(1.2, -1.0, false, p);
+  // Above 1 m at v_la, then decelerating to v_fa at 2 m/s^2 (0.25 s), then v_fa.
+  EXPECT_NEAR(g.rate_mps[0], -1.0, 1e-12);
+  EXPECT_NEAR(g.rate_mps[1], -1.0, 1e-12);
+  EXPECT_NEAR(g.rate_mps[3], -0.6, 1e-12);
+  EXPECT_NEAR(g.rate_mps[6], -0.5, 1e-12);
+  // From 0.3 m at v_fa the guide reaches the floor (0.3 m below the deck) after 1.2 s
+  // and stays there with rate 0.
+  const ApproachGuide low = approach_guide(0.3, -0.5, true, p);
+  for (int k = 0; k < mpc::kHorizon; ++k) {
+    EXPECT_GE(low.feet_height_m[static_cast<std::size_t>(k)], p.floor_m);
+  }
+  EXPECT_NEAR(low.feet_height_m[5], 0.0, 1e-12);
+  EXPECT_DOUBLE_EQ(low.feet_height_m[19], -0.3);
+  EXPECT_DOUBLE_EQ(low.rate_mps[19], 0.0);
+  // In Flare the guide is at v_fa from the start, whatever the height.
+  const ApproachGuide f = approach_guide(3.0, -0.5, true, p);
+  EXPECT_NEAR(f.rate_mps[10], -0.5, 1e-12);
+  // A UAV descending faster than the guide is slowed at the same bound.
+  const ApproachGuide fast = approach_guide(5.0, -2.0, false, p);
+  EXPECT_NEAR(fast.rate_mps[0], -1.8, 1e-12);
+  EXPECT_NEAR(fast.rate_mps[4], -1.0, 1e-12);
+}
+
+}  // namespace
+}  // namespace deckland::planner
