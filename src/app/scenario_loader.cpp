@@ -350,6 +350,7 @@ void visit_estimator(V& v, estimation::UsvEstimatorParams& p) {
   m.boolean("identify_frequencies", p.identify_frequencies);
   m.number("reidentify_period_s", p.reidentify_period_s, 0.1, 1e4);
   m.number("identifier_window_s", p.identifier.window_s, 5.0, 300.0);
+  m.number("wave_damping_ratio", p.model.wave_damping_ratio, 0.001, 1.0);
   m.number("max_delay_s", p.max_delay_s, 0.01, 10.0);
   m.number("gate_probability", p.gate_probability, 0.5, 1.0);
   m.integer("max_consecutive_rejections", p.max_consecutive_rejections, 1, 100000);
