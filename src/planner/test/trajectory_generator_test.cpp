@@ -36,6 +36,21 @@ class PlannerTest : public ::testing::Test {
  protected:
   PlannerParams params_{};
   TrajectoryGenerator gen_{params_, mpc::MpcParams{}, uav::UavParams{}};
+
+  /// The parameters of the paper's reference (§4.3), without the tilt-consistent alignment.
+  PlannerParams paper_params() const {
+    PlannerParams p = params_;
+    p.tilt_consistent_reference = false;
+    return p;
+  }
+  /// A UAV `height` above the pad centre at time t, descending at v_fa relative to the deck.
+  UavPlanState flaring_uav(const DeckPrediction& deck, double t, double height) const {
+    UavPlanState uav;
+    uav.t_s = t;
+    uav.x.p_w = deck.at(t).p_w + Eigen::Vector3d(0, 0, height);
+    uav.x.v_w = deck.at(t).v_w - Eigen::Vector3d(0, 0, params_.flare_approach_velocity_mps);
+    return uav;
+  }
 };
 
 TEST_F(PlannerTest, DescentReferenceKeepsTheRelativeVerticalVelocity) {
@@ -96,16 +111,10 @@ TEST_F(PlannerTest, DescentGuideSlowsToTheFlareSpeedBelowTheFlareHeight) {
 }
 
 TEST_F(PlannerTest, FlareReferenceIsTheFullPadStateAlongItsNormal) {
-  // The paper's reference (§4.3), without the tilt-consistent alignment.
-  PlannerParams paper = params_;
-  paper.tilt_consistent_reference = false;
-  const TrajectoryGenerator gen(paper, mpc::MpcParams{}, uav::UavParams{});
+  const TrajectoryGenerator gen(paper_params(), mpc::MpcParams{}, uav::UavParams{});
   const double t = 7.3;
   const DeckPrediction deck = wavy_deck(t);
-  UavPlanState uav;
-  uav.t_s = t;
-  uav.x.p_w = deck.at(t).p_w + Eigen::Vector3d(0, 0, 0.6);
-  uav.x.v_w = deck.at(t).v_w - Eigen::Vector3d(0, 0, params_.flare_approach_velocity_mps);
+  const UavPlanState uav = flaring_uav(deck, t, 0.6);
   std::array<math::Vector12, mpc::kHorizon> ref{};
   ASSERT_TRUE(gen.build_reference(uav, State::kFlare, deck, ref));
   const double h0 = gen.feet_height_above_deck(uav.x, deck.at(t));
@@ -127,15 +136,10 @@ TEST_F(PlannerTest, FlareReferenceIsTheFullPadStateAlongItsNormal) {
 }
 
 TEST_F(PlannerTest, AlignedFlareReferenceMeetsThePadAtTheGuidesTouchdown) {
-  PlannerParams paper = params_;
-  paper.tilt_consistent_reference = false;
-  const TrajectoryGenerator gen_paper(paper, mpc::MpcParams{}, uav::UavParams{});
+  const TrajectoryGenerator gen_paper(paper_params(), mpc::MpcParams{}, uav::UavParams{});
   const double t = 7.3;
   const DeckPrediction deck = wavy_deck(t);
-  UavPlanState uav;
-  uav.t_s = t;
-  uav.x.p_w = deck.at(t).p_w + Eigen::Vector3d(0, 0, 0.62);  // feet 0.47 m up: 0.94 s to go
-  uav.x.v_w = deck.at(t).v_w - Eigen::Vector3d(0, 0, params_.flare_approach_velocity_mps);
+  const UavPlanState uav = flaring_uav(deck, t, 0.62);  // feet 0.47 m up: 0.94 s to go
   std::array<math::Vector12, mpc::kHorizon> aligned{}, pad{};
   ASSERT_TRUE(gen_.build_reference(uav, State::kFlare, deck, aligned));
   ASSERT_TRUE(gen_paper.build_reference(uav, State::kFlare, deck, pad));
