@@ -345,8 +345,10 @@ void visit_sensors(V& v, sim::Scenario& sc) {
 }
 
 template <class V>
-void visit_estimator(V& v, estimation::UsvEstimatorParams& p) {
+void visit_estimator(V& v, sim::Scenario& sc) {
+  estimation::UsvEstimatorParams& p = sc.estimator;
   auto m = v.map("estimator");
+  m.boolean("use_range_finder", sc.estimator_uses_range_finder);
   m.boolean("identify_frequencies", p.identify_frequencies);
   m.number("reidentify_period_s", p.reidentify_period_s, 0.1, 1e4);
   m.number("identifier_window_s", p.identifier.window_s, 5.0, 300.0);
@@ -481,7 +483,7 @@ void visit_scenario(V& v, sim::Scenario& s, std::string& description) {
   visit_usv(v, s.boat);
   visit_uav(v, s);
   visit_sensors(v, s);
-  visit_estimator(v, s.estimator);
+  visit_estimator(v, s);
   visit_mission(v, s);
   visit_planner(v, s.planner);
   visit_mpc(v, s.mpc);

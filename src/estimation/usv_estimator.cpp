@@ -26,8 +26,7 @@ constexpr std::array<int, 9> kGnssPosIdx{
 constexpr std::array<int, 9> kGnssVelIdx{sidx::kVx,       sidx::kVy,        sidx::kVz,
                                          sidx::kRoll,     sidx::kPitch,     sidx::kYaw,
                                          sidx::kRollRate, sidx::kPitchRate, sidx::kYawRate};
-constexpr std::array<int, 4> kImuAttIdx{sidx::kRoll, sidx::kPitch, sidx::kYaw,
-                                        sidx::kHeadingBias};
+constexpr std::array<int, 4> kImuAttIdx{sidx::kRoll, sidx::kPitch, sidx::kYaw, sidx::kHeadingBias};
 constexpr std::array<int, 9> kImuRateIdx{sidx::kRoll,     sidx::kPitch,        sidx::kYaw,
                                          sidx::kRollRate, sidx::kPitchRate,    sidx::kYawRate,
                                          sidx::kGyroBias, sidx::kGyroBias + 1, sidx::kGyroBias + 2};
@@ -43,6 +42,8 @@ constexpr std::array<int, 6> kTagPoseIdx{sidx::kX,    sidx::kY,     sidx::kZ,
 constexpr std::array<int, 6> kUvdarPosIdx{sidx::kX,    sidx::kY,     sidx::kZ,
                                           sidx::kRoll, sidx::kPitch, sidx::kYaw};
 constexpr std::array<int, 1> kUvdarYawIdx{sidx::kYaw};
+constexpr std::array<int, 6> kDeckRangeIdx{sidx::kX,    sidx::kY,     sidx::kZ,
+                                           sidx::kRoll, sidx::kPitch, sidx::kYaw};
 
 template <int N>
 bool finite(const Eigen::Matrix<double, N, 1>& v) {
@@ -163,6 +164,8 @@ const char* channel_name(Channel c) {
       return "uvdar_position";
     case Channel::kUvdarYaw:
       return "uvdar_yaw";
+    case Channel::kDeckRange:
+      return "deck_range";
     case Channel::kCount:
       break;
   }
@@ -435,6 +438,16 @@ AddResult UsvEstimator::add(const sensing::UvdarMeasurement& m) {
   return admit(c.t_meas, c, ch, c.has_yaw ? 2 : 1);
 }
 
+AddResult UsvEstimator::add(const sensing::DeckRangeMeasurement& m) {
+  const Channel ch = Channel::kDeckRange;
+  if (!m.valid) return count_reject(AddResult::kInvalidFlag, ch, 1);
+  if (!std::isfinite(m.t_meas) || !finite<3>(m.p_w_hit))
+    return count_reject(AddResult::kNonFinite, ch, 1);
+  if (!(m.var_z_m2 > 0.0) || !std::isfinite(m.var_z_m2))
+    return count_reject(AddResult::kBadCovariance, ch, 1);
+  return admit(m.t_meas, m, ch, 1);
+}
+
 template <int M, class Fn>
 void UsvEstimator::update(Channel ch, Entry& e, int sub, Fn&& innovation, const int* idx, int n_idx,
                           const Eigen::Matrix<double, M, M>& R) {
@@ -607,6 +620,23 @@ void UsvEstimator::apply(Entry& e) {
           },
           kUvdarYawIdx.data(), 1, R);
     }
+  } else if (const auto* rf = std::get_if<sensing::DeckRangeMeasurement>(&e.m)) {
+    Eigen::Matrix<double, 1, 1> R;
+    R(0, 0) = rf->var_z_m2;
+    update<1>(
+        Channel::kDeckRange, e, 0,
+        [&](const StateVector& x) -> Eigen::Matrix<double, 1, 1> {
+          // Height of the deck plane (through the pad centre, normal n) at the hit point.
+          const Eigen::Matrix3d R_w_b = math::rotation_from_euler(euler(x));
+          const Eigen::Vector3d p_pad = position(x) + R_w_b * r_pad;
+          const Eigen::Vector3d n = R_w_b.col(2);
+          const Eigen::Vector2d d = rf->p_w_hit.head<2>() - p_pad.head<2>();
+          const double z_plane = p_pad.z() - (n.x() * d.x() + n.y() * d.y()) / n.z();
+          Eigen::Matrix<double, 1, 1> nu;
+          nu(0) = rf->p_w_hit.z() - z_plane;
+          return nu;
+        },
+        kDeckRangeIdx.data(), 6, R);
   }
   e.done = true;
 }

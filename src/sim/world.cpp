@@ -201,6 +201,7 @@ struct World::Impl {
   std::unique_ptr<MpcNePilot> ne;  ///< Method::kMpcNe only (mpc_ne_pilot.hpp)
   double t_last_link = kNaN;
   double t_last_visual = kNaN;
+  double t_last_range_fed = -std::numeric_limits<double>::infinity();
   mission::State state = mission::State::kIdle;
   mpc::Trajectory last_plan{};  ///< the last plan the tracker accepted
   long mission_cycles = 0;
@@ -462,7 +463,36 @@ struct World::Impl {
         ++result.counters.uvdar_valid;
       }
     }
+    if (sc.estimator_uses_range_finder && range_sample.valid &&
+        range_sample.t_s > t_last_range_fed) {
+      t_last_range_fed = range_sample.t_s;
+      feed_deck_range();
+    }
     est.advance_to(t_now);
+  }
+
+  /// The range finder's return as a deck-height measurement (sensing::DeckRangeMeasurement),
+  /// placed in W with the odometry, when the beam's hit point falls on the predicted pad
+  /// (shrunk by 0.2 m: elsewhere it may be the hull's edge or the water).
+  void feed_deck_range() {
+    if (!have_odom || !deck_pred.valid) return;
+    const Eigen::Vector3d p_c = odom.p_w_c + odom.R_w_c * sc.range_finder.position_c;
+    const Eigen::Vector3d hit =
+        p_c + odom.R_w_c * Eigen::Vector3d(0.0, 0.0, -range_sample.distance_m);
+    const math::EulerState pad = deck_pred.at(range_sample.t_s);
+    const Eigen::Vector3d r_p = math::rotation_from_euler(pad.euler).transpose() * (hit - pad.p_w);
+    if (std::abs(r_p.x()) > 0.5 * sc.usv.pad.length_m - 0.2 ||
+        std::abs(r_p.y()) > 0.5 * sc.usv.pad.width_m - 0.2) {
+      return;
+    }
+    sensing::DeckRangeMeasurement m;
+    m.t_meas = range_sample.t_s;
+    m.t_arrival = range_sample.t_s;
+    m.valid = true;
+    m.p_w_hit = hit;
+    // Range noise plus 2 cm for the beam's footprint on a deck that is not a perfect plane.
+    m.var_z_m2 = sc.range_finder.noise_std_m * sc.range_finder.noise_std_m + 0.02 * 0.02;
+    count_add(est.add(m));
   }
 
   void count_add(estimation::AddResult r) {

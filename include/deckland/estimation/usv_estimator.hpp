@@ -76,6 +76,7 @@ enum class Channel : int {
   kTagPose,
   kUvdarPosition,
   kUvdarYaw,
+  kDeckRange,
   kCount
 };
 inline constexpr int kNumChannels = static_cast<int>(Channel::kCount);
@@ -175,6 +176,9 @@ class UsvEstimator {
   AddResult add(const sensing::UsvImuMeasurement& m);
   AddResult add(const sensing::AprilTagMeasurement& m);
   AddResult add(const sensing::UvdarMeasurement& m);
+  /// The range finder's hit point on the deck: a measurement of the deck plane's height
+  /// there (the plane through the pad centre with the pad's normal).
+  AddResult add(const sensing::DeckRangeMeasurement& m);
 
   /// Propagates to the last grid time <= t_now, re-propagating from the earliest newly
   /// added measurement, and re-identifies the wave frequencies when due.
@@ -207,7 +211,8 @@ class UsvEstimator {
 
  private:
   using Stored = std::variant<sensing::UsvGnssMeasurement, sensing::UsvImuMeasurement,
-                              sensing::AprilTagMeasurement, sensing::UvdarMeasurement>;
+                              sensing::AprilTagMeasurement, sensing::UvdarMeasurement,
+                              sensing::DeckRangeMeasurement>;
   enum class Decision : std::uint8_t { kUndecided, kAccept, kReject, kForce };
   struct Entry {
     double t_meas = 0.0;

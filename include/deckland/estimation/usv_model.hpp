@@ -66,8 +66,8 @@ inline constexpr int kPitch = kRoll + kRestoringBlock, kPitchRate = kPitch + 1,
                      kPitch0 = kPitch + 2, kOscPitch = kPitch + 3;
 inline constexpr int kRest = kPitch + kRestoringBlock;
 inline constexpr int kYaw = kRest, kYawRate = kRest + 1;
-inline constexpr int kGnssBias = kRest + 2;  ///< 3 states, W frame
-inline constexpr int kGyroBias = kRest + 5;    ///< 3 states, B frame
+inline constexpr int kGnssBias = kRest + 2;     ///< 3 states, W frame
+inline constexpr int kGyroBias = kRest + 5;     ///< 3 states, B frame
 inline constexpr int kHeadingBias = kRest + 8;  ///< AHRS heading error about W's z [rad]
 static_assert(kHeadingBias + 1 == kNs);
 }  // namespace sidx

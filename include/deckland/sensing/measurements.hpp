@@ -139,6 +139,19 @@ struct UvdarMeasurement {
   double range_m = kNaN;  ///< true range at t_meas, for diagnostics [m]
 };
 
+/// A return of the UAV's downward range finder from the deck, placed in W with the UAV
+/// odometry: the point where the beam met the deck. Below ~1.3 m the 1 m tag no longer
+/// fits in the camera and UVDAR's LEDs blur together under 1 m, but the range finder
+/// (Garmin LIDAR-Lite v3 class, +-2.5 cm) still sees the deck: it is the relative height
+/// of the last metre.
+struct DeckRangeMeasurement {
+  double t_meas = kNaN;     ///< [s]
+  double t_arrival = kNaN;  ///< [s]
+  bool valid = false;
+  Eigen::Vector3d p_w_hit = Eigen::Vector3d::Constant(kNaN);  ///< beam's hit point in W [m]
+  double var_z_m2 = kNaN;  ///< variance of the hit point's height [m^2]
+};
+
 /// The UAV's own state estimate (the MRS odometry), with realistic error.
 struct UavOdometry {
   double t_meas = kNaN;     ///< [s]

@@ -270,6 +270,8 @@ struct Scenario {
   /// both biases as states; counting a bias again as white noise at 5-50 Hz would make the
   /// filter trust a slowly wandering error as if it averaged out.
   estimation::UsvEstimatorParams run_estimator_params() const;
+  /// Feed the range finder's deck returns to the USV estimator (sensing::DeckRangeMeasurement).
+  bool estimator_uses_range_finder = true;
   /// mission::MissionParams with flare_measurement_timeout_s = 2.5 s. The flare starts at
   /// 1 m above the deck (flare_height_m), where neither visual sensor can see the pad any
   /// more: the 1 m AprilTag fills the 42 deg vertical field of view of the D435 below

@@ -285,3 +285,80 @@ TEST(EstimatorInit, AutoInitialisesAtFirstGnssFix) {
 
 }  // namespace
 }  // namespace deckland::estimation
+
+namespace deckland::estimation {
+namespace {
+
+/// A range-finder return on the true deck plane, 0.3 m and -0.2 m from the pad centre.
+sensing::DeckRangeMeasurement deck_hit(const test::Harness& h, double sigma, test::Noise& n) {
+  const Eigen::Matrix3d R = math::rotation_from_euler(euler(h.truth));
+  sensing::DeckRangeMeasurement m;
+  m.t_meas = m.t_arrival = h.time();
+  m.valid = true;
+  m.p_w_hit = h.pad_true() + R * Eigen::Vector3d(0.3, -0.2, 0.0);
+  m.p_w_hit.z() += sigma * n.normal();
+  m.var_z_m2 = sigma * sigma;
+  return m;
+}
+
+TEST(EstimatorDeckRange, RangeReturnsPinThePadHeightWithoutTheTag) {
+  Harness a(test::harness_params(), 21);
+  Harness b(test::harness_params(), 21);  // twin without the range finder
+  for (int i = 0; i < 250; ++i) {
+    a.step();
+    b.step();
+  }
+  a.tag_on = b.tag_on = false;  // the tag is lost (the last metre)
+  test::Noise n(5);
+  double err_a = 0.0, err_b = 0.0;
+  int count = 0;
+  for (int i = 1; i <= 150; ++i) {
+    a.step();
+    b.step();
+    if (i % 2 == 0) {
+      EXPECT_EQ(a.est.add(deck_hit(a, 0.03, n)), AddResult::kQueued);
+    }
+    if (i % 5 == 0 && i > 50) {
+      auto pad_z_error = [](const Harness& h) {
+        const Eigen::Vector3d p_hat =
+            position(h.est.x()) + math::rotation_from_euler(euler(h.est.x())) * h.params.r_b_pad;
+        return std::abs(p_hat.z() - h.pad_true().z());
+      };
+      err_a += pad_z_error(a);
+      err_b += pad_z_error(b);
+      ++count;
+    }
+  }
+  err_a /= count;
+  err_b /= count;
+  EXPECT_GT(a.est.counters(Channel::kDeckRange).accepted, 50u);
+  EXPECT_LT(err_a, 0.05);
+  EXPECT_LT(err_a, 0.7 * err_b) << "range finder " << err_a << " m, without " << err_b << " m";
+}
+
+TEST(EstimatorDeckRange, BadReturnsAreRejectedWithAStatus) {
+  Harness a(test::harness_params(), 22);
+  for (int i = 0; i < 100; ++i) a.step();
+  test::Noise n(6);
+  auto m = deck_hit(a, 0.03, n);
+  auto m1 = m;
+  m1.p_w_hit.z() = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_EQ(a.est.add(m1), AddResult::kNonFinite);
+  auto m2 = m;
+  m2.var_z_m2 = 0.0;
+  EXPECT_EQ(a.est.add(m2), AddResult::kBadCovariance);
+  auto m3 = m;
+  m3.valid = false;
+  EXPECT_EQ(a.est.add(m3), AddResult::kInvalidFlag);
+  // A return from the water 1.3 m below the deck is gated, not fused.
+  auto m4 = m;
+  m4.p_w_hit.z() -= 1.3;
+  const auto gated = a.est.counters(Channel::kDeckRange).gated;
+  EXPECT_EQ(a.est.add(m4), AddResult::kQueued);
+  for (int i = 0; i < 10; ++i) a.step();
+  EXPECT_EQ(a.est.counters(Channel::kDeckRange).gated, gated + 1);
+  EXPECT_TRUE(a.est.x().allFinite());
+}
+
+}  // namespace
+}  // namespace deckland::estimation
