@@ -24,9 +24,9 @@
 namespace deckland::app {
 namespace {
 
-using sim::stream_seed;
 using sim::kWaves, sim::kUsvGnss, sim::kUsvImu, sim::kLink, sim::kAprilTag, sim::kUvdar,
     sim::kOdometry, sim::kWander;
+using sim::stream_seed;
 
 void require(bool ok, const std::string& what) {
   if (!ok) throw std::invalid_argument("deckland estimate: " + what);

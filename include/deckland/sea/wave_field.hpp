@@ -69,7 +69,7 @@ struct WaveParams {
   /// (C2, 0 for t <= ramp_start_s, 1 for t >= ramp_start_s + ramp_s). 0 disables the
   /// ramp (r = 1 at all t) [s].
   double ramp_s = 0.0;
-  double ramp_start_s = 0.0;  ///< time at which the ramp begins [s]
+  double ramp_start_s = 0.0;     ///< time at which the ramp begins [s]
   std::uint64_t phase_seed = 0;  ///< seed of the random per-component phases
 };
 
