@@ -175,17 +175,10 @@ ReplayResult run_replay(const DeckRecording& deck, const ReplayConfig& cfg) {
       r(idx::kVz) += guide.rate_mps[static_cast<std::size_t>(k - 1)];
       in.reference[static_cast<std::size_t>(k - 1)] = r;
     }
-    // With FAA, the reference the alignment can fly (tilt_alignment.hpp); otherwise, and
-    // while the touchdown is beyond the horizon, Descent asks for a level attitude.
-    const bool aligned = cfg.faa && cfg.tilt_consistent_reference &&
-                         mpc::align_reference_with_tilt(in.reference, guide.feet_height_m,
-                                                        cfg.alignment_time_s, u.gravity_mps2);
-    if (!flare && !aligned) {
-      for (math::Vector12& r : in.reference) {
-        r.segment<2>(idx::kRoll).setZero();
-        r.segment<2>(idx::kRollRate).setZero();
-      }
-    }
+    // With FAA, the reference the alignment can fly (tilt_alignment.hpp).
+    mpc::shape_landing_attitude(in.reference, guide.feet_height_m,
+                                cfg.faa && cfg.tilt_consistent_reference, !flare,
+                                cfg.alignment_time_s, u.gravity_mps2);
 
     const mpc::WeightSet& w = cycle_weights(cfg, flare, no_faa);
     const auto c0 = std::chrono::steady_clock::now();

@@ -97,4 +97,18 @@ bool align_reference_with_tilt(std::array<math::Vector12, kHorizon>& reference,
   return true;
 }
 
+bool shape_landing_attitude(std::array<math::Vector12, kHorizon>& reference,
+                            const std::array<double, kHorizon>& feet_height, bool align,
+                            bool descent, double alignment_time_s, double gravity_mps2) {
+  const bool aligned =
+      align && align_reference_with_tilt(reference, feet_height, alignment_time_s, gravity_mps2);
+  if (descent && !aligned) {
+    for (math::Vector12& r : reference) {
+      r.segment<2>(idx::kRoll).setZero();
+      r.segment<2>(idx::kRollRate).setZero();
+    }
+  }
+  return aligned;
+}
+
 }  // namespace deckland::mpc

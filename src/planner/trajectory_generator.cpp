@@ -257,15 +257,9 @@ bool TrajectoryGenerator::build_reference(const UavPlanState& uav, State state,
     ref[static_cast<std::size_t>(i)] = r;
   }
   if (landing) {
-    const bool aligned = params_.faa && params_.tilt_consistent_reference &&
-                         mpc::align_reference_with_tilt(ref, guide.feet_height_m,
-                                                        params_.alignment_time_s, gravity_mps2_);
-    if (state == State::kDescent && !aligned) {  // Descent: level, heading with the deck
-      for (Vector12& r : ref) {
-        r.segment<2>(idx::kRoll).setZero();
-        r.segment<2>(idx::kRollRate).setZero();
-      }
-    }
+    mpc::shape_landing_attitude(ref, guide.feet_height_m,
+                                params_.faa && params_.tilt_consistent_reference,
+                                state == State::kDescent, params_.alignment_time_s, gravity_mps2_);
   }
   return true;
 }

@@ -47,4 +47,13 @@ bool align_reference_with_tilt(std::array<math::Vector12, kHorizon>& reference,
                                const std::array<double, kHorizon>& feet_height,
                                double alignment_time_s, double gravity_mps2);
 
+/// The attitude of a Descent/Flare reference that holds the deck's attitude, as the
+/// planner and mpc-replay use it: with `align`, align_reference_with_tilt; where that
+/// does not apply (no FAA, or the touchdown beyond the horizon) Descent asks for a level
+/// attitude (roll, pitch and their rates 0) and Flare keeps the deck's.
+/// @return true if the reference was aligned.
+bool shape_landing_attitude(std::array<math::Vector12, kHorizon>& reference,
+                            const std::array<double, kHorizon>& feet_height, bool align,
+                            bool descent, double alignment_time_s, double gravity_mps2);
+
 }  // namespace deckland::mpc
