@@ -471,6 +471,12 @@ struct World::Impl {
     est.advance_to(t_now);
   }
 
+  /// True if a point r_p in the pad frame lies over the pad rectangle shrunk by margin_m.
+  bool inside_pad(const Eigen::Vector3d& r_p, double margin_m) const {
+    return std::abs(r_p.x()) <= 0.5 * sc.usv.pad.length_m - margin_m &&
+           std::abs(r_p.y()) <= 0.5 * sc.usv.pad.width_m - margin_m;
+  }
+
   /// The range finder's return as a deck-height measurement (sensing::DeckRangeMeasurement),
   /// placed in W with the odometry, when the beam's hit point falls on the predicted pad
   /// (shrunk by 0.2 m: elsewhere it may be the hull's edge or the water).
@@ -481,10 +487,7 @@ struct World::Impl {
         p_c + odom.R_w_c * Eigen::Vector3d(0.0, 0.0, -range_sample.distance_m);
     const math::EulerState pad = deck_pred.at(range_sample.t_s);
     const Eigen::Vector3d r_p = math::rotation_from_euler(pad.euler).transpose() * (hit - pad.p_w);
-    if (std::abs(r_p.x()) > 0.5 * sc.usv.pad.length_m - 0.2 ||
-        std::abs(r_p.y()) > 0.5 * sc.usv.pad.width_m - 0.2) {
-      return;
-    }
+    if (!inside_pad(r_p, 0.2)) return;
     sensing::DeckRangeMeasurement m;
     m.t_meas = range_sample.t_s;
     m.t_arrival = range_sample.t_s;
@@ -809,9 +812,7 @@ struct World::Impl {
       result.pad_estimate_error_w = deck_pred.at(tc).p_w - p_pad;
     }
     const SuccessCriteria& sc_ = sc.success;
-    const double hl = 0.5 * sc.usv.pad.length_m - sc_.pad_margin_m;
-    const double hw = 0.5 * sc.usv.pad.width_m - sc_.pad_margin_m;
-    if (!(std::abs(r_p.x()) <= hl && std::abs(r_p.y()) <= hw)) {
+    if (!inside_pad(r_p, sc_.pad_margin_m)) {
       result.outcome = Outcome::kOutsidePad;
     } else if (!(m.vertical_impact_velocity_mps <= sc_.max_vertical_impact_mps)) {
       result.outcome = Outcome::kImpactTooFast;

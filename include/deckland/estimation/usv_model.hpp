@@ -32,6 +32,7 @@
 
 #include <Eigen/Core>
 #include <array>
+#include <numbers>
 
 namespace deckland::estimation {
 
@@ -146,7 +147,7 @@ struct UsvModelParams {
   double gyro_bias_rw_psd = 1.6e-9;
   /// AHRS heading bias: Gauss-Markov, 1.5 deg over 60 s (Moog Crossbow NAV440: 0.75-1.0
   /// deg rms heading; the sensor model's sensing::UsvImuParams::att_yaw_bias).
-  double heading_bias_std_rad = 1.5 * 3.14159265358979323846 / 180.0;
+  double heading_bias_std_rad = 1.5 * std::numbers::pi / 180.0;
   double heading_bias_tau_s = 60.0;
 
   bool operator==(const UsvModelParams&) const = default;
