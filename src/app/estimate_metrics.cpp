@@ -388,51 +388,68 @@ nlohmann::json EstimateMetrics::frequencies_json(const estimation::UsvEstimator&
                                                  const sea::WaveField& waves) const {
   // Encounter frequencies over the identifier's last window: omega_e = |omega - k d . v|,
   // with v the boat's low-passed velocity over ground (the boat sees the waves Doppler-
-  // shifted); min and max show how much it changed over the window (turns).
+  // shifted); min and max show how much it changed over the window (turns), `now` is the
+  // value at the end of the run, where the estimator's oscillators should be.
   const long k_end = static_cast<long>(truth_.size()) - 1;
   const long k_begin = std::max(n_history_, k_end - std::lround(identifier_window_s_ / dt_));
   nlohmann::json comps = nlohmann::json::array();
-  std::vector<double> enc_mean;
+  std::vector<double> enc_now;
   for (int i = 0; i < waves.num_components(); ++i) {
     const sea::WaveComponent& c = waves.component(i);
+    auto met = [&](long k) {
+      const Eigen::Vector2d& v = truth_[static_cast<std::size_t>(k)].v_xy_lp;
+      return std::abs(c.omega_radps - c.wavenumber_radpm * c.direction.dot(v));
+    };
     double sum = 0.0, mn = std::numeric_limits<double>::infinity(), mx = 0.0;
     long n = 0;
     for (long k = k_begin; k <= k_end; ++k) {
-      const Eigen::Vector2d& v = truth_[static_cast<std::size_t>(k)].v_xy_lp;
-      const double we = std::abs(c.omega_radps - c.wavenumber_radpm * c.direction.dot(v));
+      const double we = met(k);
       sum += we;
       mn = std::min(mn, we);
       mx = std::max(mx, we);
       ++n;
     }
     const double mean = n > 0 ? sum / static_cast<double>(n) : c.omega_radps;
-    enc_mean.push_back(mean);
+    enc_now.push_back(met(k_end));
     comps.push_back({{"omega_radps", c.omega_radps},
                      {"amplitude_m", c.amplitude_m},
-                     {"encounter_radps", {{"mean", mean}, {"min", num(mn)}, {"max", num(mx)}}}});
+                     {"direction_deg", std::atan2(c.direction.y(), c.direction.x()) * kRadToDeg},
+                     {"encounter_radps",
+                      {{"mean", mean}, {"min", num(mn)}, {"max", num(mx)}, {"now", met(k_end)}}}});
   }
+  const estimation::WaveEncounterTracker& tracker = est.wave_encounter();
   nlohmann::json ident = nlohmann::json::array();
-  for (double w : est.frequencies().omega_radps) {
+  for (int k = 0; k < estimation::kMaxOscillators; ++k) {
+    const double w = est.frequencies().omega_radps[static_cast<std::size_t>(k)];
     if (!(w > 0.0)) continue;
     double best = std::numeric_limits<double>::infinity(), err = 0.0;
-    for (double e : enc_mean) {
+    for (double e : enc_now) {
       if (std::abs(w - e) < best) {
         best = std::abs(w - e);
         err = w - e;
       }
     }
-    ident.push_back({{"omega_radps", w}, {"error_to_nearest_encounter_radps", num(err)}});
+    nlohmann::json slot = {{"omega_radps", w}, {"error_to_nearest_encounter_now_radps", num(err)}};
+    if (tracker.directional()) {
+      slot["intrinsic_radps"] = tracker.intrinsic().omega_radps[static_cast<std::size_t>(k)];
+      slot["direction_deg"] = tracker.direction_rad()[static_cast<std::size_t>(k)] * kRadToDeg;
+    }
+    ident.push_back(slot);
   }
   const estimation::WaveIdResult& last = est.last_identification();
+  nlohmann::json dirs = nlohmann::json::array();
+  for (double d : last.direction_rad) dirs.push_back(d * kRadToDeg);
   return {{"true_components", comps},
           {"encounter_window_s", static_cast<double>(k_end - k_begin) * dt_},
           {"estimator_radps", ident},
           {"identifications", est.identifications()},
           {"last_identification",
            {{"valid", last.valid},
+            {"directional", last.directional},
             {"peaks", last.peaks},
             {"samples_used", last.samples_used},
             {"frequencies_radps", last.frequencies.omega_radps},
+            {"direction_deg", dirs},
             {"power", last.power}}}};
 }
 

@@ -352,6 +352,8 @@ void visit_estimator(V& v, sim::Scenario& sc) {
   m.boolean("identify_frequencies", p.identify_frequencies);
   m.number("reidentify_period_s", p.reidentify_period_s, 0.1, 1e4);
   m.number("identifier_window_s", p.identifier.window_s, 5.0, 300.0);
+  m.boolean("directional_identification", p.identifier.directional);
+  m.number("directional_window_s", p.identifier.directional_window_s, 10.0, 400.0);
   m.number("wave_damping_ratio", p.model.wave_damping_ratio, 0.001, 1.0);
   m.number("max_delay_s", p.max_delay_s, 0.01, 10.0);
   m.number("gate_probability", p.gate_probability, 0.5, 1.0);

@@ -97,51 +97,16 @@ void init_oscillator(const UsvModelParams& p, const WaveFrequencies& f, StateVec
   }
 }
 
-/// Reorders `next` so that each of its frequencies lands in the slot of the nearest
-/// current one (greedy on distance), so that oscillator states keep their meaning.
-WaveFrequencies match_slots(const WaveFrequencies& cur, const WaveFrequencies& next) {
-  WaveFrequencies out;
-  std::array<bool, kMaxOscillators> used_slot{}, used_new{};
-  for (int round = 0; round < kMaxOscillators; ++round) {
-    double best = std::numeric_limits<double>::infinity();
-    int bs = -1, bn = -1;
-    for (int s = 0; s < kMaxOscillators; ++s) {
-      if (used_slot[static_cast<std::size_t>(s)] ||
-          !(cur.omega_radps[static_cast<std::size_t>(s)] > 0))
-        continue;
-      for (int n = 0; n < kMaxOscillators; ++n) {
-        if (used_new[static_cast<std::size_t>(n)] ||
-            !(next.omega_radps[static_cast<std::size_t>(n)] > 0))
-          continue;
-        const double d = std::abs(cur.omega_radps[static_cast<std::size_t>(s)] -
-                                  next.omega_radps[static_cast<std::size_t>(n)]);
-        if (d < best) {
-          best = d;
-          bs = s;
-          bn = n;
-        }
-      }
-    }
-    if (bs < 0) break;
-    out.omega_radps[static_cast<std::size_t>(bs)] = next.omega_radps[static_cast<std::size_t>(bn)];
-    used_slot[static_cast<std::size_t>(bs)] = true;
-    used_new[static_cast<std::size_t>(bn)] = true;
+/// Keeps an oscillator's amplitude and phase when its frequency changes from w_old to
+/// w_new: xi = A cos(phi), xi_dot = -w A sin(phi), so xi_dot scales with w.
+void rescale_oscillator(StateVector& x, StateMatrix& P, int k, double w_old, double w_new) {
+  const double s = w_new / w_old;
+  for (int d = 0; d < kNumWaveDofs; ++d) {
+    const int o = dof_osc_offset(static_cast<WaveDof>(d)) + 2 * k + 1;
+    x(o) *= s;
+    P.row(o) *= s;
+    P.col(o) *= s;
   }
-  // Remaining new frequencies go to free slots.
-  for (int n = 0; n < kMaxOscillators; ++n) {
-    if (used_new[static_cast<std::size_t>(n)] ||
-        !(next.omega_radps[static_cast<std::size_t>(n)] > 0))
-      continue;
-    for (int s = 0; s < kMaxOscillators; ++s) {
-      if (!used_slot[static_cast<std::size_t>(s)]) {
-        out.omega_radps[static_cast<std::size_t>(s)] =
-            next.omega_radps[static_cast<std::size_t>(n)];
-        used_slot[static_cast<std::size_t>(s)] = true;
-        break;
-      }
-    }
-  }
-  return out;
 }
 
 }  // namespace
@@ -172,7 +137,11 @@ const char* channel_name(Channel c) {
   return "unknown";
 }
 
-UsvEstimator::UsvEstimator(const UsvEstimatorParams& p) : params_(p), identifier_(p.identifier) {
+UsvEstimator::UsvEstimator(const UsvEstimatorParams& p)
+    : params_(p),
+      identifier_(p.identifier),
+      encounter_({p.encounter_velocity_tau_s, p.identifier.omega_min_radps, p.gravity_mps2},
+                 p.initial_frequencies) {
   validate(p.model);
   auto bad = [](const std::string& what) {
     throw std::invalid_argument("UsvEstimatorParams." + what);
@@ -264,6 +233,7 @@ void UsvEstimator::initialize(double t, const StateVector& x0, const StateMatrix
   time_ = t;
   x_ = x0;
   P_ = 0.5 * (P0 + P0.transpose());
+  encounter_.reset_velocity(Eigen::Vector2d(x0(sidx::kVx), x0(sidx::kVy)));
   for (HistoryEntry& h : history_) h.step = std::numeric_limits<long>::min();
   queue_.clear();
   replay_from_ = kNoStep;
@@ -405,9 +375,17 @@ AddResult UsvEstimator::add(const sensing::UsvImuMeasurement& m) {
   }
   // The IMU history for the wave identification (it does not need the filter).
   if (att || force) {
-    identifier_.add_sample(c.t_meas, att ? c.euler_w_b.x() : sensing::kNaN,
-                           att ? c.euler_w_b.y() : sensing::kNaN,
-                           force ? c.f_b.z() : sensing::kNaN);
+    // With the boat's position then (the directional search needs the track).
+    const Eigen::Vector2d p_xy =
+        initialized_ ? Eigen::Vector2d(x_(sidx::kX) + x_(sidx::kVx) * (c.t_meas - time_),
+                                       x_(sidx::kY) + x_(sidx::kVy) * (c.t_meas - time_))
+                     : Eigen::Vector2d::Constant(sensing::kNaN);
+    // Tilt as the deck normal's horizontal components in W: the surface slope the boat
+    // follows, whose phase does not depend on the heading (roll and pitch swap and change
+    // sign at every turn, which would break the coherence of a window spanning one).
+    const Eigen::Vector3d n_w = att ? Eigen::Vector3d(math::rotation_from_euler(c.euler_w_b).col(2))
+                                    : Eigen::Vector3d::Constant(sensing::kNaN);
+    identifier_.add_sample(c.t_meas, n_w.x(), n_w.y(), force ? c.f_b.z() : sensing::kNaN, p_xy);
     if (!(c.t_meas <= last_imu_t_)) last_imu_t_ = c.t_meas;
   }
   return admit(c.t_meas, c, ch, 3);
@@ -665,8 +643,12 @@ void UsvEstimator::advance_to(double t_now) {
     for (; it != queue_.end() && it->step == k; ++it) apply(*it);
     store_history(k);
   }
+  const double t_prev = time_;
   step_ = K;
   time_ = t0_ + static_cast<double>(K) * params_.dt_s;
+  // The oscillators follow the encounter frequencies as the boat's velocity changes.
+  encounter_.observe_velocity(Eigen::Vector2d(x_(sidx::kVx), x_(sidx::kVy)), time_ - t_prev);
+  if (encounter_.directional()) apply_frequencies(encounter_.encounter());
   // Forget measurements that can no longer be replayed (lazily, to avoid shifting often).
   if (queue_.size() > queue_.capacity() / 2) {
     const long oldest = std::max(first_step_, step_ - static_cast<long>(history_.size()) + 1);
@@ -684,11 +666,16 @@ void UsvEstimator::maybe_identify(double t_now) {
   last_id_time_ = t_now;
   last_id_ = r;
   ++identifications_;
-  set_frequencies(r.frequencies);
+  encounter_.identified(r, freq_);
+  apply_frequencies(encounter_.encounter());
 }
 
 void UsvEstimator::set_frequencies(const WaveFrequencies& f_in) {
-  const WaveFrequencies f = match_slots(freq_, f_in);
+  encounter_.set_fixed(reorder_to_slots(freq_, f_in));
+  apply_frequencies(encounter_.encounter());
+}
+
+void UsvEstimator::apply_frequencies(const WaveFrequencies& f) {
   bool changed = false;
   for (int k = 0; k < kMaxOscillators; ++k) {
     const double a = freq_.omega_radps[static_cast<std::size_t>(k)];
@@ -702,8 +689,16 @@ void UsvEstimator::set_frequencies(const WaveFrequencies& f_in) {
   model_ = discretize(params_.model, freq_, params_.dt_s);
   refresh_accel_rows();
   for (int k = 0; k < kMaxOscillators; ++k) {
-    const bool was = old.omega_radps[static_cast<std::size_t>(k)] > 0.0;
-    const bool now = freq_.omega_radps[static_cast<std::size_t>(k)] > 0.0;
+    const double w_was = old.omega_radps[static_cast<std::size_t>(k)];
+    const double w_now = freq_.omega_radps[static_cast<std::size_t>(k)];
+    const bool was = w_was > 0.0;
+    const bool now = w_now > 0.0;
+    if (was && now) {
+      if (w_was == w_now) continue;
+      rescale_oscillator(x_, P_, k, w_was, w_now);
+      for (HistoryEntry& h : history_) rescale_oscillator(h.x, h.P, k, w_was, w_now);
+      continue;
+    }
     if (was == now) continue;
     auto fix = [&](StateVector& x, StateMatrix& P) {
       if (now) {

@@ -35,8 +35,13 @@
 /// and the bias is the difference; with AprilTag or UVDAR both become observable.
 ///
 /// Wave frequencies: identified from the IMU history (roll, pitch and, when sent, the
-/// vertical specific force) with WaveFrequencyIdentifier every reidentify_period_s, which
-/// re-discretises the model (a few hundred microseconds).
+/// vertical specific force) with WaveFrequencyIdentifier every reidentify_period_s. Each
+/// IMU sample carries the boat's estimated position, so that on a moving boat the
+/// identification gives each component's intrinsic frequency and direction; the
+/// oscillators then run at the encounter frequencies for the boat's mean velocity
+/// (WaveEncounterTracker), updated at every advance_to(). A change of more than
+/// frequency_change_tol_radps re-discretises the model (a few hundred microseconds) and
+/// rescales the oscillators' rate states so that their amplitude and phase carry over.
 ///
 /// Robustness: every measurement is checked (validity flag, finite values, symmetric
 /// positive-definite covariance) and gated with a chi-square test on its innovation; the
@@ -58,6 +63,7 @@
 #include <vector>
 
 #include "deckland/estimation/usv_model.hpp"
+#include "deckland/estimation/wave_encounter.hpp"
 #include "deckland/estimation/wave_frequency_identifier.hpp"
 #include "deckland/math/euler_state.hpp"
 #include "deckland/sensing/measurements.hpp"
@@ -117,6 +123,9 @@ struct UsvEstimatorParams {
   bool identify_frequencies = true;          ///< run the online identification
   double reidentify_period_s = 10.0;         ///< [s]
   double frequency_change_tol_radps = 0.01;  ///< re-discretise only for larger changes
+  /// Low-pass time constant of the velocity that sets the encounter frequencies [s]
+  /// (WaveEncounterParams::velocity_tau_s).
+  double encounter_velocity_tau_s = 5.0;
 
   double dt_s = 0.01;               ///< filter grid step [s]
   double max_delay_s = 0.5;         ///< history span: older measurements are rejected [s]
@@ -199,6 +208,9 @@ class UsvEstimator {
   const WaveFrequencies& frequencies() const { return freq_; }
   const DiscreteModel& discrete_model() const { return model_; }
   const WaveIdResult& last_identification() const { return last_id_; }
+  /// The slots' components: intrinsic frequencies and directions (after a directional
+  /// identification) and the mean velocity the encounter frequencies are computed for.
+  const WaveEncounterTracker& wave_encounter() const { return encounter_; }
   int identifications() const { return identifications_; }
   const ChannelCounters& counters(Channel c) const {
     return counters_[static_cast<std::size_t>(c)];
@@ -238,6 +250,9 @@ class UsvEstimator {
   void store_history(long step);
   void refresh_accel_rows();
   void maybe_identify(double t_now);
+  /// Runs the oscillators at f (slot order): re-discretises if a frequency moved by more
+  /// than frequency_change_tol_radps, and carries the oscillator states over.
+  void apply_frequencies(const WaveFrequencies& f);
 
   UsvEstimatorParams params_;
   WaveFrequencies freq_{};
@@ -245,6 +260,7 @@ class UsvEstimator {
   Eigen::Matrix<double, 3, kNs> accel_rows_ = Eigen::Matrix<double, 3, kNs>::Zero();
   WaveFrequencyIdentifier identifier_;
   WaveIdResult last_id_{};
+  WaveEncounterTracker encounter_;
   int identifications_ = 0;
   double last_id_time_ = -std::numeric_limits<double>::infinity();
   double last_imu_t_ = std::numeric_limits<double>::quiet_NaN();

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -119,6 +120,116 @@ TEST(WaveFrequencyIdentifier, RejectsBadSamplesAndParameters) {
   p = WaveIdentifierParams{};
   p.omega_max_radps = 40.0;  // above Nyquist of 10 Hz
   EXPECT_THROW(WaveFrequencyIdentifier{p}, std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace deckland::estimation
+
+namespace deckland::estimation {
+namespace {
+
+struct Component {
+  double amplitude_m, omega_radps, direction_rad, phase_rad;
+};
+
+// A boat sailing a square path at `speed` (legs of `leg_s` seconds, turns of 90 deg at
+// 9 deg/s) through deep-water components; it reports the surface slope in W and the
+// vertical acceleration of the surface at its position, at 10 Hz over [0, t_end].
+void feed_moving(WaveFrequencyIdentifier& id, const std::vector<Component>& comps, double speed,
+                 double heading0, double leg_s, double t_end, double noise, std::uint64_t seed,
+                 bool positions = true) {
+  std::mt19937_64 g(seed);
+  std::normal_distribution<double> n(0.0, 1.0);
+  Eigen::Vector2d p(10.0, -20.0);
+  double heading = heading0, t_leg = 0.0, turn_left = 0.0;
+  const double dt = 0.1, turn_rate = 9.0 * std::numbers::pi / 180.0;
+  for (int k = 0; k * dt <= t_end; ++k) {
+    const double t = k * dt;
+    double sx = 0.0, sy = 0.0, az = 0.0;
+    for (const Component& c : comps) {
+      const double kw = c.omega_radps * c.omega_radps / 9.81;
+      const Eigen::Vector2d d(std::cos(c.direction_rad), std::sin(c.direction_rad));
+      const double th = kw * d.dot(p) - c.omega_radps * t + c.phase_rad;
+      sx += -c.amplitude_m * kw * d.x() * std::sin(th);
+      sy += -c.amplitude_m * kw * d.y() * std::sin(th);
+      // Vertical acceleration as the boat meets it: d^2/dt^2 of a cos(th(t)).
+      const double we =
+          c.omega_radps - kw * d.dot(Eigen::Vector2d(std::cos(heading), std::sin(heading))) * speed;
+      az += -c.amplitude_m * we * we * std::cos(th);
+    }
+    id.add_sample(t, sx + noise * n(g), sy + noise * n(g), 9.81 + az + 10.0 * noise * n(g),
+                  positions ? Eigen::Vector2d(p + Eigen::Vector2d(0.3 * n(g), 0.3 * n(g)))
+                            : Eigen::Vector2d::Constant(kNaN));
+    // Kinematics: straight legs, then a 90 deg turn to the left.
+    if (turn_left > 0.0) {
+      const double dh = std::min(turn_left, turn_rate * dt);
+      heading += dh;
+      turn_left -= dh;
+    } else if ((t_leg += dt) >= leg_s) {
+      t_leg = 0.0;
+      turn_left = std::numbers::pi / 2.0;
+    }
+    p += speed * dt * Eigen::Vector2d(std::cos(heading), std::sin(heading));
+  }
+}
+
+const std::vector<Component> kModerate{
+    {0.33, 1.539, -0.4, 0.3}, {0.50, 1.257, 0.0, 2.0}, {0.75, 1.026, 0.4, 4.0}};
+
+TEST(WaveFrequencyIdentifier, FindsIntrinsicFrequenciesAndDirectionsFromABendingTrack) {
+  WaveFrequencyIdentifier id;
+  feed_moving(id, kModerate, 2.0, 0.7, 30.0, 160.0, 0.002, 11);
+  const WaveIdResult r = id.identify(160.0);
+  ASSERT_TRUE(r.valid);
+  EXPECT_TRUE(r.directional);
+  ASSERT_EQ(r.peaks, 3);
+  for (const Component& c : kModerate) {
+    int best = 0;
+    for (int k = 1; k < 3; ++k) {
+      if (std::abs(r.frequencies.omega_radps[static_cast<std::size_t>(k)] - c.omega_radps) <
+          std::abs(r.frequencies.omega_radps[static_cast<std::size_t>(best)] - c.omega_radps))
+        best = k;
+    }
+    EXPECT_NEAR(r.frequencies.omega_radps[static_cast<std::size_t>(best)], c.omega_radps, 0.02);
+    EXPECT_NEAR(r.direction_rad[static_cast<std::size_t>(best)], c.direction_rad, 0.1);
+  }
+}
+
+TEST(WaveFrequencyIdentifier, AStraightTrackGivesTheEncounterFrequencies) {
+  // One leg, no turn: only the encounter frequencies are observable, and they are what the
+  // plain search returns. Heading 0.7 rad at 2 m/s against the component along -0.4 rad.
+  WaveFrequencyIdentifier id;
+  const std::vector<Component> one{kModerate[0]};
+  feed_moving(id, one, 2.0, 0.7, 1000.0, 160.0, 0.002, 12);
+  const WaveIdResult r = id.identify(160.0);
+  ASSERT_TRUE(r.valid);
+  EXPECT_FALSE(r.directional);
+  const double we = encounter_frequency(kModerate[0].omega_radps, kModerate[0].direction_rad,
+                                        2.0 * Eigen::Vector2d(std::cos(0.7), std::sin(0.7)), 9.81);
+  EXPECT_GT(std::abs(we - kModerate[0].omega_radps), 0.15);  // the shift is worth finding
+  EXPECT_NEAR(r.frequencies.omega_radps[0], we, 0.02);
+}
+
+TEST(WaveFrequencyIdentifier, WithoutPositionsTheSearchIsNotDirectional) {
+  WaveFrequencyIdentifier id;
+  feed_moving(id, kModerate, 2.0, 0.7, 30.0, 160.0, 0.002, 13, false);
+  const WaveIdResult r = id.identify(160.0);
+  ASSERT_TRUE(r.valid);
+  EXPECT_FALSE(r.directional);
+  WaveIdentifierParams p;
+  p.directional = false;
+  WaveFrequencyIdentifier off(p);
+  feed_moving(off, kModerate, 2.0, 0.7, 30.0, 160.0, 0.002, 13);
+  EXPECT_FALSE(off.identify(160.0).directional);
+}
+
+TEST(WaveFrequencyIdentifier, EncounterFrequencyIsTheDopplerShift) {
+  // Head seas (boat against the waves) raise it, following seas lower it; |.| past zero.
+  const double w = 1.0, k = w * w / 9.81;
+  EXPECT_NEAR(encounter_frequency(w, 0.0, {-2.0, 0.0}, 9.81), w + 2.0 * k, 1e-12);
+  EXPECT_NEAR(encounter_frequency(w, 0.0, {2.0, 0.0}, 9.81), w - 2.0 * k, 1e-12);
+  EXPECT_NEAR(encounter_frequency(w, 0.0, {0.0, 2.0}, 9.81), w, 1e-12);
+  EXPECT_NEAR(encounter_frequency(w, 0.0, {20.0, 0.0}, 9.81), 20.0 * k - w, 1e-12);
 }
 
 }  // namespace
