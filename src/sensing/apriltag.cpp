@@ -53,7 +53,9 @@ void compose_with_odometry(const UavOdometry& odom, const CameraMount& mount,
   Matrix6d A_k = Matrix6d::Zero();
   A_k.block<3, 3>(0, 0) = R_w_k;
   A_k.block<3, 3>(3, 3) = R_w_k;
-  cov_w = A_o * odom.cov_pose_w * A_o.transpose() + A_k * cov_k * A_k.transpose();
+  const Matrix6d& cov_o =
+      odom.cov_pose_frame_w.allFinite() ? odom.cov_pose_frame_w : odom.cov_pose_w;
+  cov_w = A_o * cov_o * A_o.transpose() + A_k * cov_k * A_k.transpose();
 }
 
 AprilTagDetector::AprilTagDetector(const AprilTagParams& params, std::uint64_t seed, double t0_s)

@@ -82,6 +82,8 @@ std::optional<UavOdometry> UavOdometryModel::step(double t_s, const BodyTruth& u
   m.cov_pose_w.diagonal() << pw2 + ss2(params_.pos_bias_h), pw2 + ss2(params_.pos_bias_h),
       pw2 + ss2(params_.pos_bias_v), aw2 + ss2(params_.tilt_bias), aw2 + ss2(params_.tilt_bias),
       aw2 + ss2(params_.yaw_bias);
+  m.cov_pose_frame_w = m.cov_pose_w;
+  m.cov_pose_frame_w.diagonal().head<3>().setConstant(pw2);
   const double vw2 = params_.sigma_vel_white_mps * params_.sigma_vel_white_mps;
   m.cov_v_w = Eigen::Matrix3d::Identity() * (vw2 + ss2(params_.vel_bias));
   m.t_arrival = t_s + sample_latency(params_.latency, rng_);

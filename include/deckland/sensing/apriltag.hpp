@@ -111,7 +111,9 @@ class AprilTagDetector {
 
 /// Composes a relative pose in the camera frame with the UAV odometry (shared by the visual
 /// models): p_w = p_w_c + R_w_c (p_c_k + R_c_k p_k), R_w = R_w_c R_c_k R_k, and the 6x6
-/// covariance A_o cov_odom A_o^T + A_k cov_k A_k^T over [dp_w; dtheta_w].
+/// covariance A_o cov_odom A_o^T + A_k cov_k A_k^T over [dp_w; dtheta_w], where cov_odom
+/// is the odometry's frame covariance (UavOdometry::cov_pose_frame_w): the measurement is of
+/// the pad in the UAV's odometry frame, which is the frame the landing is flown in.
 void compose_with_odometry(const UavOdometry& odom, const CameraMount& mount,
                            const Eigen::Vector3d& p_k, const Eigen::Matrix3d& R_k,
                            const Matrix6d& cov_k, Eigen::Vector3d& p_w, Eigen::Matrix3d& R_w,

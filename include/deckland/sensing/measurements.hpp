@@ -166,6 +166,12 @@ struct UavOdometry {
   Eigen::Vector3d v_w_c = Eigen::Vector3d::Constant(kNaN);      ///< UAV velocity in W [m/s]
   Eigen::Vector3d omega_c = Eigen::Vector3d::Constant(kNaN);    ///< body rate in C [rad/s]
   Matrix6d cov_pose_w = Matrix6d::Constant(kNaN);  ///< over [dp_w; dtheta_w] [m^2, rad^2]
+  /// The part of cov_pose_w that is not common to everything the UAV places in its own
+  /// odometry frame: the white position noise and the whole attitude error (which rotates
+  /// the relative vectors the cameras measure). The slowly drifting position error moves the
+  /// UAV and a pad it measures together, so a relative measurement placed in the odometry
+  /// frame does not carry it. NaN: use cov_pose_w.
+  Matrix6d cov_pose_frame_w = Matrix6d::Constant(kNaN);
   Eigen::Matrix3d cov_v_w = Eigen::Matrix3d::Constant(kNaN);  ///< [m^2/s^2]
 };
 
