@@ -114,9 +114,14 @@ Se3Output Se3Controller::update(const UavState& x, const Reference& ref, double 
   const Eigen::Matrix3d E = R_d.transpose() * x.R_w_b - x.R_w_b.transpose() * R_d;
   const Eigen::Vector3d e_R = 0.5 * math::vee(E);
   Eigen::Vector3d omega_cmd = -(p.kq.array() * e_R.array()).matrix();
-  if (p.use_rate_feedforward) {
-    // Differential flatness: the jerk normal to b3d turns the thrust direction.
-    const double thrust_ff = std::max(thrust, fz_min);
+  if (p.use_rate_feedforward && !out.status.tilt_limited) {
+    // Differential flatness: the jerk normal to b3d turns the thrust direction,
+    // d(b3d)/dt = (I - b3d b3d^T) m j / |f_d|. The magnitude is the desired force's, not the
+    // thrust along the current b3: a UAV tilted away from b3d has a small f_d . b3, and
+    // dividing by it turned the feed-forward into a positive feedback (a 60 deg error gave
+    // 2x the rate, which grew the error). A limited f_d no longer follows the reference's
+    // acceleration, so its jerk says nothing about how b3d turns: no feed-forward then.
+    const double thrust_ff = std::max(f_d.norm(), fz_min);
     const Eigen::Vector3d h = (p.mass_kg / thrust_ff) * (ref.j_w - b3d.dot(ref.j_w) * b3d);
     const Eigen::Vector3d omega_d_d(-h.dot(R_d.col(1)), h.dot(R_d.col(0)),
                                     ref.heading_rate_radps * b3d.z());
