@@ -113,6 +113,7 @@ planner::PlannerParams planner_params(const Scenario& s) {
   planner::PlannerParams p = s.planner;
   if (s.start_phase == StartPhase::kFollow) p.approach_altitude_m = start_follow_altitude(s);
   p.landing_gear_height_m = s.uav.landing_gear_height_m;
+  p.flare_height_m = s.mission.flare_height_m;  // the guide slows where the mission flares
   p.pad_half_length_m = 0.5 * s.usv.pad.length_m;
   p.pad_half_width_m = 0.5 * s.usv.pad.width_m;
   // The single switch point of the method (MPC-NE of issue 5 goes here too).
@@ -278,6 +279,9 @@ struct World::Impl {
 
   static mission::MissionParams mission_params(const Scenario& s) {
     mission::MissionParams m = s.mission;
+    // The MPC-NE baseline sees only the tag (lost below ~1.3 m): it keeps MissionParams'
+    // 1 m flare, or Descent's measurement timeout ends its landing before a lower flare.
+    if (s.method == Method::kMpcNe) m.flare_height_m = mission::MissionParams{}.flare_height_m;
     if (s.start_phase == StartPhase::kFollow) {
       // No "start in Tracking" entry in the state machine: an approach altitude equal to
       // the start altitude lets it pass Get altitude and Approach in the first cycles.

@@ -70,7 +70,7 @@ struct PlannerParams {
   /// detected. Design choice: 0.3 m keeps the press short of a slam.
   double flare_floor_m = 0.3;
   /// Height of the feet above the deck where the guide speed changes from v_la to v_fa;
-  /// the same value as the mission's flare height [m].
+  /// the same value as the mission's flare height [m] (the world copies it from there).
   double flare_height_m = 1.0;
   /// Landing-gear height (CoG above the feet plane), from uav::UavParams [m].
   double landing_gear_height_m = 0.15;
