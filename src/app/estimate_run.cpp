@@ -18,6 +18,7 @@
 #include "deckland/sensing/uav_odometry.hpp"
 #include "deckland/sensing/usv_sensors.hpp"
 #include "deckland/sensing/uvdar.hpp"
+#include "deckland/sim/boat_run.hpp"
 #include "deckland/sim/world.hpp"
 #include "estimate_metrics.hpp"
 
@@ -155,38 +156,6 @@ class Follower {
   Eigen::Vector3d omega_c_ = Eigen::Vector3d::Zero();
 };
 
-/// Starts the boat and its autopilot as the scenario's mission says (the world's start_boat).
-void start_boat(const sim::Scenario& sc, double t0, usv::Usv& boat, usv::Autopilot& autopilot) {
-  usv::UsvState s0 = usv::Usv::rest_state(sc.usv, sc.boat.start_xy_w, sc.boat.start_heading_rad);
-  const Eigen::Vector2d vc = sc.boat.current.at(t0);
-  s0.v_b = s0.q_w_b.conjugate() * Eigen::Vector3d(vc.x(), vc.y(), 0.0) +
-           Eigen::Vector3d(sc.boat.start_speed_mps, 0.0, 0.0);
-  boat.reset(s0, t0);
-  const double c = std::cos(sc.boat.start_heading_rad), sn = std::sin(sc.boat.start_heading_rad);
-  const Eigen::Vector2d fwd(c, sn), left(-sn, c);
-  switch (sc.boat.mode) {
-    case sim::BoatMode::kDrift:
-      autopilot.set_off();
-      break;
-    case sim::BoatMode::kStraightLine: {
-      const std::array<Eigen::Vector2d, 1> wp{sc.boat.start_xy_w + sc.boat.line_length_m * fwd};
-      autopilot.follow_waypoints(wp, sc.boat.speed_mps, false);
-      break;
-    }
-    case sim::BoatMode::kSquarePath: {
-      const double a = sc.boat.square_side_m;
-      const Eigen::Vector2d p0 = sc.boat.start_xy_w;
-      const std::array<Eigen::Vector2d, 4> wp{p0 + a * fwd, p0 + a * fwd + a * left, p0 + a * left,
-                                              p0};
-      autopilot.follow_waypoints(wp, sc.boat.speed_mps, sc.boat.square_loop);
-      break;
-    }
-    case sim::BoatMode::kHoldHeading:
-      autopilot.hold_heading(sc.boat.hold_heading_rad, sc.boat.speed_mps);
-      break;
-  }
-}
-
 int whole_steps(double period_s, double dt_s, const std::string& what) {
   const double n = period_s / dt_s;
   require(std::isfinite(n) && n >= 1.0 - 1e-9 && std::abs(n - std::round(n)) < 1e-6,
@@ -219,7 +188,7 @@ nlohmann::json run_estimate(const sim::Scenario& scenario, const EstimateOptions
   const sea::WaveField waves(sim::seeded_waves(sc, opt.seed, t0));
   usv::Usv boat(sc.usv, waves, sc.boat.current);
   usv::Autopilot autopilot(sc.boat.autopilot, sc.usv);
-  start_boat(sc, t0, boat, autopilot);
+  sim::start_boat(sc, t0, boat, autopilot);
 
   sensing::UsvGnss gnss(sc.usv_gnss, stream_seed(opt.seed, kUsvGnss), t0);
   sensing::UsvImu imu(sc.usv_imu, stream_seed(opt.seed, kUsvImu), t0);
@@ -252,19 +221,12 @@ nlohmann::json run_estimate(const sim::Scenario& scenario, const EstimateOptions
     const usv::StepStatus st = boat.step(cmd);
     require(st != usv::StepStatus::kDiverged, "the boat simulation diverged");
     const double t = t0 + static_cast<double>(k) * dt;  // == boat.time() up to rounding
-    const usv::UsvState& bs = boat.state();
     const usv::PadState pad = boat.pad_state();
     metrics.record_truth(k, boat);
     uav.observe_pad(pad, dt);
 
     // Boat sensors over the link.
-    sensing::BodyTruth usv_truth;
-    usv_truth.p_w = bs.p_w;
-    usv_truth.R_w_x = bs.R_w_b();
-    usv_truth.v_w = bs.v_w();
-    usv_truth.omega_x = bs.omega_b;
-    usv_truth.a_w = usv_truth.R_w_x * boat.imu().specific_force_b -
-                    Eigen::Vector3d(0.0, 0.0, sc.usv.gravity_mps2);
+    const sensing::BodyTruth usv_truth = sim::usv_body_truth(boat, sc.usv.gravity_mps2);
     if (const auto m = gnss.step(t, usv_truth)) {
       counts.count_gnss(*m, sensing::send(link, gnss_q, *m));
     }

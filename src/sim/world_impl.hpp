@@ -1,0 +1,183 @@
+#pragma once
+/// @file
+/// (internal to deckland_sim) The state of the closed-loop world (world.hpp) and its
+/// per-tick steps, implemented by concern: world.cpp (construction, the boat and the
+/// tick's order), world_estimation.cpp (measurements into the estimator, the deck
+/// prediction), world_uav.cpp (the UAV's sensors, the mission cycle and planning, the
+/// control loops) and world_metrics.cpp (contacts, the touchdown metrics, the end of the
+/// run and the trace).
+
+#include <Eigen/Core>
+
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <memory>
+#include <string_view>
+
+#include "deckland/control/flight_controller.hpp"
+#include "deckland/estimation/usv_estimator.hpp"
+#include "deckland/estimation/usv_predictor.hpp"
+#include "deckland/mission/feasibility.hpp"
+#include "deckland/mission/state_machine.hpp"
+#include "deckland/mission/touchdown_detector.hpp"
+#include "deckland/planner/deck_prediction.hpp"
+#include "deckland/planner/trajectory_generator.hpp"
+#include "deckland/sea/wave_field.hpp"
+#include "deckland/sensing/apriltag.hpp"
+#include "deckland/sensing/comm_link.hpp"
+#include "deckland/sensing/uav_odometry.hpp"
+#include "deckland/sensing/usv_sensors.hpp"
+#include "deckland/sensing/uvdar.hpp"
+#include "deckland/sim/boat_run.hpp"
+#include "deckland/sim/mpc_ne_pilot.hpp"
+#include "deckland/sim/uav_flight_sim.hpp"
+#include "deckland/sim/uav_sensors.hpp"
+#include "deckland/sim/world.hpp"
+#include "deckland/sim/world_surfaces.hpp"
+#include "deckland/usv/autopilot.hpp"
+#include "deckland/usv/usv.hpp"
+
+namespace deckland::sim {
+
+struct World::Impl {
+  // --- configuration -----------------------------------------------------------------
+  Scenario sc;
+  std::uint64_t seed;
+  double dt;
+  int n_usv, n_pos, n_rate, n_mission, n_imu, n_rf, n_trace, n_autopilot;
+
+  // --- sea and boat ----------------------------------------------------------------------
+  sea::WaveField waves;
+  usv::Usv boat;
+  usv::Autopilot autopilot;
+  long boat_steps = 0;
+  usv::ThrustCommand boat_cmd{};
+  PadInterpolator pad_track;  ///< the pad between the two newest boat states
+  HullBox hull_box{};
+
+  // --- boat sensors and link -------------------------------------------------------------
+  sensing::UsvGnss usv_gnss;
+  sensing::UsvImu usv_imu;
+  sensing::RadioLink link;
+  sensing::DelayQueue<sensing::UsvGnssMeasurement, 64> gnss_q;
+  sensing::DelayQueue<sensing::UsvImuMeasurement, 256> imu_q;
+
+  // --- UAV sensors --------------------------------------------------------------------------
+  sensing::UavOdometryModel odom_model;
+  sensing::AprilTagDetector tag;
+  sensing::UvdarModel uvdar;
+  sensing::DelayQueue<sensing::UavOdometry, 64> odom_q;
+  sensing::DelayQueue<sensing::AprilTagMeasurement, 32> tag_q;
+  sensing::DelayQueue<sensing::UvdarMeasurement, 32> uvdar_q;
+  sensing::UavOdometry odom_sampled{};  ///< newest sample taken (by t_meas), for the cameras
+  sensing::UavOdometry odom{};          ///< newest arrived on the UAV's computer
+  bool have_odom = false;
+  UavImu uav_imu;
+  UavRangeFinder range_finder;
+  ImuSample imu_sample{};
+  RangeSample range_sample{};
+
+  // --- estimation, mission, planning, control -------------------------------------------------
+  estimation::UsvEstimator est;
+  estimation::UsvPredictor predictor;
+  estimation::PadPrediction pad_pred{};
+  planner::DeckPrediction deck_pred{};
+  mission::FeasibilityLimits feasibility;
+  mission::MissionStateMachine msm;
+  mission::TouchdownDetector detector;
+  planner::TrajectoryGenerator planner;
+  control::FlightController controller;
+  std::unique_ptr<MpcNePilot> ne;  ///< Method::kMpcNe only (mpc_ne_pilot.hpp)
+  double t_last_link = kNaN;
+  double t_last_visual = kNaN;
+  double t_last_range_fed = -std::numeric_limits<double>::infinity();
+  mission::State state = mission::State::kIdle;
+  mpc::Trajectory last_plan{};  ///< the last plan the tracker accepted
+  long mission_cycles = 0;
+  int n_slow_prediction = 1;  ///< mission cycles per prediction in NAVIGATION
+
+  // --- UAV physics ---------------------------------------------------------------------------
+  UavFlightSim uav;
+  WorldSurfaces surfaces;
+  RotorCommand rotor_cmd{};
+
+  // --- run bookkeeping --------------------------------------------------------------------------
+  long k = 0;  ///< UAV ticks since t = 0
+  double t = 0.0;
+  bool finished = false;
+  double t_last_descent = kNaN;
+  double t_end_limit = 0.0;  ///< run ends at this time (time limit, settle, after contact)
+  bool deck_contact_done = false;
+  bool hull_touched = false;
+  bool water_touched = false;
+  RunResult result;
+  TraceRow row{};
+  double solve_us_pending = kNaN;  ///< solve time of a plan not yet in a trace row [us]
+
+  // --- boat ------------------------------------------------------------------------------
+
+  // --- estimation ------------------------------------------------------------------------
+
+  // --- UAV side --------------------------------------------------------------------------
+
+  // --- contact, metrics, end -----------------------------------------------------------
+
+  // --- methods (world.cpp, world_estimation.cpp, world_uav.cpp, world_metrics.cpp) ---
+  Impl(const Scenario& s, std::uint64_t sd);
+  static const Scenario& validated(const Scenario& s) {
+    s.validate();
+    return s;
+  }
+  void start_boat();
+  /// One boat step (its own RK4), its autopilot and its sensors over the link.
+  void step_boat();
+  /// Keeps the boat strictly ahead of the UAV time t (for the interpolation).
+  void boat_ahead_of(double t_now) {
+    while (!finished && boat.time() <= t_now + 1e-9) step_boat();
+  }
+  math::EulerState pad_truth_at(double tq) const;
+  void update_surfaces(double tq);
+  /// The boat's history before t = 0: boat, sensors, link, estimator.
+  void run_history();
+  void start_uav();
+  /// Delivers every measurement that has arrived by t_now and advances the estimator.
+  void feed_estimator(double t_now);
+  /// True if a point r_p in the pad frame lies over the pad rectangle shrunk by margin_m.
+  bool inside_pad(const Eigen::Vector3d& r_p, double margin_m) const {
+    return std::abs(r_p.x()) <= 0.5 * sc.usv.pad.length_m - margin_m &&
+           std::abs(r_p.y()) <= 0.5 * sc.usv.pad.width_m - margin_m;
+  }
+  /// The range finder's return as a deck-height measurement (sensing::DeckRangeMeasurement),
+  /// placed in W with the odometry, when the beam's hit point falls on the predicted pad
+  /// (shrunk by 0.2 m: elsewhere it may be the hull's edge or the water).
+  void feed_deck_range();
+  void count_add(estimation::AddResult r) {
+    if (r != estimation::AddResult::kQueued) ++result.counters.estimator_add_rejected;
+  }
+  /// The estimator's prediction as the planner's DeckPrediction (k = 0..N at 0.1 s).
+  void update_prediction(double t_now);
+  double cov_trace_at(double tq) const;
+  bool prediction_feasible() const;
+  sensing::BodyTruth uav_truth() const;
+  math::EulerState uav_estimate() const;
+  math::EulerState uav_truth_state() const;
+  void sample_uav_sensors();
+  void mission_cycle(TraceSink* sink);
+  /// The MPC's initial state (Scenario::plan_init): x holds the odometry on entry.
+  void plan_initial_state(double tq, math::EulerState& x);
+  void on_transition(const mission::MissionEvent& e);
+  control::UavState controller_state() const;
+  void control_step();
+  void check_contact();
+  void end_on_contact(std::string_view surface, Outcome o);
+  void compute_metrics(const UavBodyState& s, double tc);
+  void diverged();
+  void finish();
+  /// Everything at the current time t after the physics step (and at t = 0).
+  void after_physics(TraceSink* sink = nullptr);
+  bool step(TraceSink* sink);
+  void trace(TraceSink& sink);
+};
+
+}  // namespace deckland::sim
