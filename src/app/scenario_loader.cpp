@@ -418,7 +418,7 @@ void visit_mission(V& v, sim::Scenario& sc) {
 }
 
 template <class V>
-void visit_planner(V& v, planner::PlannerParams& p) {
+void visit_planner(V& v, planner::PlannerParams& p, sim::PlanInit& init) {
   auto m = v.map("planner");
   m.number("landing_approach_velocity_mps", p.landing_approach_velocity_mps, 0.01, 10.0);
   m.number("flare_approach_velocity_mps", p.flare_approach_velocity_mps, 0.01, 10.0);
@@ -431,6 +431,17 @@ void visit_planner(V& v, planner::PlannerParams& p) {
   m.number("climb_speed_mps", p.climb_speed_mps, 0.01, 50.0);
   m.number("flare_floor_m", p.flare_floor_m, 0.0, 10.0);
   m.number("over_pad_margin_m", p.over_pad_margin_m, 0.0, 100.0);
+  // The MPC's initial state (sim::PlanInit): the names are to_string(PlanInit::Mode)'s.
+  auto i = m.map("plan_init");
+  i.choice(
+      "mode", init.mode,
+      Options<sim::PlanInit::Mode>{{"measured", sim::PlanInit::Mode::kMeasured},
+                                   {"reference_attitude", sim::PlanInit::Mode::kReferenceAttitude},
+                                   {"reference", sim::PlanInit::Mode::kReference}});
+  i.number("reset_position_m", init.reset_position_m, 0.0, 100.0);
+  i.number("reset_velocity_mps", init.reset_velocity_mps, 0.0, 100.0);
+  i.degrees("reset_attitude_deg", init.reset_attitude_rad, 0.0, 180.0);
+  i.finish();
   m.finish();
 }
 
@@ -487,7 +498,7 @@ void visit_scenario(V& v, sim::Scenario& s, std::string& description) {
   visit_sensors(v, s);
   visit_estimator(v, s);
   visit_mission(v, s);
-  visit_planner(v, s.planner);
+  visit_planner(v, s.planner, s.plan_init);
   visit_mpc(v, s.mpc);
   visit_success(v, s.success);
 }

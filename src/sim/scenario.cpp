@@ -167,6 +167,12 @@ void Scenario::validate() const {
           boat.hold_heading_rad);
   require(std::isfinite(boat.autopilot_period_s) && boat.autopilot_period_s > 0.0,
           "boat.autopilot_period_s", "a positive period", boat.autopilot_period_s);
+  require(std::isfinite(plan_init.reset_position_m) && plan_init.reset_position_m >= 0.0,
+          "planner.plan_init.reset_position_m", "a distance >= 0", plan_init.reset_position_m);
+  require(std::isfinite(plan_init.reset_velocity_mps) && plan_init.reset_velocity_mps >= 0.0,
+          "planner.plan_init.reset_velocity_mps", "a speed >= 0", plan_init.reset_velocity_mps);
+  require(std::isfinite(plan_init.reset_attitude_rad) && plan_init.reset_attitude_rad >= 0.0,
+          "planner.plan_init.reset_attitude_rad", "an angle >= 0", plan_init.reset_attitude_rad);
   require(std::isfinite(success.pad_margin_m) && success.pad_margin_m >= 0.0,
           "success.pad_margin_m", "a margin >= 0", success.pad_margin_m);
   require(std::isfinite(success.max_vertical_impact_mps) && success.max_vertical_impact_mps > 0.0,

@@ -153,6 +153,33 @@ TEST(ScenarioLoader, MethodNamesAndTheNoFaaAlias) {
       << msg;
 }
 
+TEST(ScenarioLoader, PlanInitModeAndResetThresholds) {
+  const std::string p =
+      write_file("plan_init.yaml",
+                 "planner:\n  plan_init: {mode: reference_attitude, reset_position_m: 0.3,\n"
+                 "              reset_velocity_mps: 0.4, reset_attitude_deg: 20}\n");
+  const sim::Scenario s = load_scenario_file(p).scenario;
+  EXPECT_EQ(s.plan_init.mode, sim::PlanInit::Mode::kReferenceAttitude);
+  EXPECT_DOUBLE_EQ(s.plan_init.reset_position_m, 0.3);
+  EXPECT_DOUBLE_EQ(s.plan_init.reset_velocity_mps, 0.4);
+  EXPECT_NEAR(s.plan_init.reset_attitude_rad, 20.0 * std::numbers::pi / 180.0, 1e-15);
+  EXPECT_EQ(scenario_to_json(s)["planner"]["plan_init"]["mode"], "reference_attitude");
+  // The default (sim::PlanInit) when the block is absent.
+  const sim::Scenario d = load_scenario_file(write_file("no_plan_init.yaml", "name: x\n")).scenario;
+  EXPECT_EQ(d.plan_init.mode, sim::PlanInit::Mode::kReference);
+  const std::string bad =
+      write_file("bad_plan_init.yaml", "planner:\n  plan_init:\n    mode: odometry\n");
+  EXPECT_EQ(error_of([&] { load_scenario_file(bad); }),
+            bad +
+                ":3: planner.plan_init.mode: expected one of "
+                "measured|reference_attitude|reference, got 'odometry'");
+  const std::string neg =
+      write_file("neg_plan_init.yaml", "planner:\n  plan_init: {reset_position_m: -1}\n");
+  EXPECT_EQ(
+      error_of([&] { load_scenario_file(neg); }),
+      neg + ":2: planner.plan_init.reset_position_m: expected a number in [0, 100], got '-1'");
+}
+
 TEST(ScenarioLoader, SeaPresetThenExplicitKeys) {
   const std::string p = write_file("preset.yaml", "sea: {preset: slight, period_s: 4}\n");
   const LoadedScenario l = load_scenario_file(p);
