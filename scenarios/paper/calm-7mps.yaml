@@ -36,6 +36,6 @@ randomize:
   uav.start.bearing_deg: [-30, 30]     # ahead of the boat, within 30 deg of its track
   uav.start.heading_deg: [-180, 180]
 
-mission:
+landing:                    # mission/landing_profile.hpp
   approach_altitude_m: 15   # h_a, Table 3
   tracking_altitude_m: 7    # h_t, Table 3

@@ -36,7 +36,7 @@ randomize:
   usv.start.x_m: [-50, 50]            # its place in the wave field
   usv.start.y_m: [-50, 50]
 
-mission:
+landing:                       # mission/landing_profile.hpp
   approach_altitude_m: 15      # h_a, Table 3 (unused by a follow start)
   tracking_altitude_m: 7       # h_t, Table 3: the start height above the pad
 

@@ -71,13 +71,14 @@ sensors:
     pos_bias_h: {sigma_m: 0.15, tau_s: 30}
     pos_bias_v: {sigma_m: 0.10, tau_s: 30}
 
-mission:                       # mission/mission_params.hpp; Table 3 of the paper
-  approach_altitude_m: 15      # h_a, Table 3
-  tracking_altitude_m: 7       # h_t, Table 3
-
-planner:                       # planner/trajectory_generator.hpp; Table 3, §5.3
+landing:                       # mission/landing_profile.hpp; Table 3 of the paper
+  approach_altitude_m: 15              # h_a, Table 3
+  tracking_altitude_m: 7               # h_t, Table 3
   landing_approach_velocity_mps: 1.0   # v_la, Table 3
   flare_approach_velocity_mps: 0.5     # v_fa, Table 3
+  flare_height_m: 0.8                  # design choice (landing_profile.hpp has the measurements)
+
+planner:                       # planner/trajectory_generator.hpp; §5.3
   navigation_rate_hz: 10               # §5.3
   follow_rate_hz: 50                   # §5.3
 

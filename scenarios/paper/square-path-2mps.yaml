@@ -45,11 +45,9 @@ randomize:
   uav.start.heading_deg: [-180, 180]
   usv.start.heading_deg: [-180, 180]  # the square's orientation relative to the waves
 
-mission:
+landing:                    # mission/landing_profile.hpp
   approach_altitude_m: 15   # h_a, Table 3
   tracking_altitude_m: 7    # h_t, Table 3
-
-planner:
   landing_approach_velocity_mps: 1.0   # v_la, Table 3
   flare_approach_velocity_mps: 0.5     # v_fa, Table 3
 

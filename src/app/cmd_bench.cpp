@@ -39,26 +39,23 @@ double thread_cpu_us() {
 /// Runs the recorded cycles in order `passes` times (the warm start follows the landing as
 /// it did in the replay; each pass starts cold). Returns per-cycle times of all passes and
 /// the objectives of the last pass.
-std::vector<double> time_cycles(mpc::LandingMpc& mpc, const ReplayConfig& cfg,
-                                const std::vector<CycleInput>& inputs, int passes,
-                                std::vector<double>& objectives, int& failures,
+std::vector<double> time_cycles(mpc::LandingMpc& mpc, const std::vector<CycleInput>& inputs,
+                                int passes, std::vector<double>& objectives, int& failures,
                                 std::vector<double>& cpu_us) {
   std::vector<double> us;
   us.reserve(inputs.size() * static_cast<std::size_t>(passes));
   cpu_us.clear();
   cpu_us.reserve(us.capacity());
   objectives.assign(inputs.size(), 0.0);
-  mpc::WeightSet no_faa;
   failures = 0;
   for (int p = 0; p < passes; ++p) {
     mpc.reset();
     for (std::size_t i = 0; i < inputs.size(); ++i) {
       const CycleInput& in = inputs[i];
-      const mpc::WeightSet& w = cycle_weights(cfg, in.flare, no_faa);
       const double c0 = thread_cpu_us();
       const auto t0 = std::chrono::steady_clock::now();
       const mpc::MpcResult r =
-          mpc.solve(in.t, in.x0, in.u_prev, in.reference, w, in.d, in.over_pad);
+          mpc.solve(in.t, in.x0, in.u_prev, in.reference, in.weights, in.d, in.over_pad);
       const auto t1 = std::chrono::steady_clock::now();
       cpu_us.push_back(thread_cpu_us() - c0);
       us.push_back(std::chrono::duration<double, std::micro>(t1 - t0).count());
@@ -99,7 +96,7 @@ void add_bench_command(CLI::App& app) {
   cmd->callback([opt] {
     ReplayConfig cfg;
     cfg.start_row = opt->start_row;
-    cfg.faa = true;
+    cfg.planner.faa = true;
     cfg.plant = PlantKind::kLinear;
     const DeckRecording deck = load_deck_csv(opt->reference);
     if (cfg.start_row < 0 || cfg.start_row + mpc::kHorizon >= deck.rows()) {
@@ -113,13 +110,13 @@ void add_bench_command(CLI::App& app) {
     std::vector<double> obj_ours, obj_base, cpu_ours, cpu_base;
     int fail_ours = 0, fail_base = 0;
     const Timing t_ours =
-        summarise(time_cycles(ours, cfg, inputs, opt->passes, obj_ours, fail_ours, cpu_ours));
+        summarise(time_cycles(ours, inputs, opt->passes, obj_ours, fail_ours, cpu_ours));
 
     mpc::LandingMpc base(cfg.mpc, cfg.uav);
     mpc::AlglibQpSolver<mpc::kNv, mpc::kNc> alglib;
     base.set_solver(&alglib);
-    const Timing t_base = summarise(
-        time_cycles(base, cfg, inputs, opt->baseline_passes, obj_base, fail_base, cpu_base));
+    const Timing t_base =
+        summarise(time_cycles(base, inputs, opt->baseline_passes, obj_base, fail_base, cpu_base));
 
     double max_rel = 0.0;
     for (std::size_t i = 0; i < inputs.size(); ++i) {

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "deckland/app/commands.hpp"
+#include "deckland/app/landing_profile_keys.hpp"
 #include "deckland/app/yaml_config.hpp"
 #include "replay_landing.hpp"
 
@@ -68,7 +69,7 @@ void add_mpc_replay_command(CLI::App& app) {
     cfg.start_row = opt->start_row;
     cfg.start_height_m = opt->start_height;
     cfg.plant = opt->plant == "nonlinear" ? PlantKind::kNonlinear : PlantKind::kLinear;
-    cfg.faa = !opt->no_faa;
+    cfg.planner.faa = !opt->no_faa;
     const DeckRecording deck = load_deck_csv(opt->reference);
     if (cfg.start_row < 0 || cfg.start_row + mpc::kHorizon >= deck.rows()) {
       throw ConfigError(fmt::format("--start-row: expected a row in [0, {}], got {}",
@@ -108,8 +109,9 @@ void add_mpc_replay_command(CLI::App& app) {
         r.touched_down ? nlohmann::json(r.horizontal_velocity_error_mps) : nlohmann::json(nullptr);
     j["start_row"] = cfg.start_row;
     j["plant"] = opt->plant;
-    j["faa"] = cfg.faa;
-    j["tilt_consistent_reference"] = cfg.faa && cfg.tilt_consistent_reference;
+    j["faa"] = cfg.planner.faa;
+    j["tilt_consistent_reference"] = cfg.planner.faa && cfg.planner.tilt_consistent_reference;
+    j["landing_profile"] = landing_profile_json(cfg.landing);
     std::fflush(stdout);
     fmt::print("{}\n", j.dump());
     if (!r.touched_down) throw CLI::RuntimeError(1);

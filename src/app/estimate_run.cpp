@@ -205,7 +205,7 @@ nlohmann::json run_estimate(const sim::Scenario& scenario, const EstimateOptions
   estimation::UsvEstimator est(est_params);
   estimation::UsvPredictor predictor;
   estimation::PadPrediction ours{}, cv{};
-  Follower uav(opt.follower, sc.mission.tracking_altitude_m, stream_seed(opt.seed, kWander));
+  Follower uav(opt.follower, sc.landing.tracking_altitude_m, stream_seed(opt.seed, kWander));
 
   EstimateMetrics metrics(dt, t0, n_history, n_run, est_params.identifier.window_s);
   SensorCounters& counts = metrics.sensors();
@@ -306,7 +306,7 @@ nlohmann::json run_estimate(const sim::Scenario& scenario, const EstimateOptions
                 {"duration_s", opt.duration_s},
                 {"history_s", history_s},
                 {"boat_mode", std::string(sim::to_string(sc.boat.mode))},
-                {"tracking_altitude_m", sc.mission.tracking_altitude_m},
+                {"tracking_altitude_m", sc.landing.tracking_altitude_m},
                 {"boat_dt_s", dt},
                 {"mission_hz", sc.rates.mission_hz},
                 {"prediction_period_s", opt.prediction_period_s},

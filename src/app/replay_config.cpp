@@ -1,6 +1,7 @@
 /// YAML overrides of the landing replay (README "mpc-replay config").
 #include <vector>
 
+#include "deckland/app/landing_profile_keys.hpp"
 #include "deckland/app/yaml_config.hpp"
 #include "replay_landing.hpp"
 
@@ -47,19 +48,20 @@ void load_replay_config(const std::string& path, ReplayConfig& cfg) {
 
   YamlMap w = root.map("weights");
   YamlMap descent = w.map("descent");
-  read_weight_set(descent, cfg.descent);
+  read_weight_set(descent, cfg.planner.weights.descent);
   YamlMap flare = w.map("flare");
-  read_weight_set(flare, cfg.flare);
+  read_weight_set(flare, cfg.planner.weights.flare);
   w.finish();
 
+  // The scenario's `landing:` block: the same keys and ranges (landing_profile_keys.hpp).
   YamlMap land = root.map("landing");
-  land.number("v_la_mps", cfg.v_la_mps, 0.01, 4.0);
-  land.number("v_fa_mps", cfg.v_fa_mps, 0.01, 4.0);
-  land.number("flare_height_m", cfg.flare_height_m, 0.0, 20.0);
-  land.boolean("tilt_consistent_reference", cfg.tilt_consistent_reference);
-  land.number("alignment_time_s", cfg.alignment_time_s, 0.01, 2.0);
-  land.number("guide_accel_mps2", cfg.guide_accel_mps2, 0.01, 100.0);
+  visit_landing_profile(land, cfg.landing);
   land.finish();
+
+  YamlMap plan = root.map("planner");
+  plan.boolean("tilt_consistent_reference", cfg.planner.tilt_consistent_reference);
+  plan.number("flare_floor_m", cfg.planner.flare_floor_m, 0.0, 10.0);
+  plan.finish();
   root.finish();
 }
 

@@ -40,20 +40,6 @@ double lowest_foot_clearance(const uav::UavParams& uav, const math::Vector12& x,
   return lowest;
 }
 
-/// Vertical distance of the feet (landing_gear_height below the CoG along body z) above
-/// the deck point: the d of the FAA weights.
-double feet_height(const uav::UavParams& uav, const math::Vector12& x, const math::Vector12& deck) {
-  const Eigen::Matrix3d R = math::rotation_from_euler(x.segment<3>(idx::kRoll));
-  return x(idx::kZ) - uav.landing_gear_height_m * R(2, 2) - deck(idx::kZ);
-}
-
-bool over_pad(const ReplayConfig& cfg, const math::Vector12& x, const math::Vector12& deck) {
-  const Eigen::Matrix3d R_w_p = math::rotation_from_euler(deck.segment<3>(idx::kRoll));
-  const Eigen::Vector3d rel =
-      R_w_p.transpose() * (x.segment<3>(idx::kX) - deck.segment<3>(idx::kX));
-  return std::abs(rel.x()) <= cfg.pad_half_length_m && std::abs(rel.y()) <= cfg.pad_half_width_m;
-}
-
 /// The plant over one MPC step, with touchdown detection in its substeps.
 class Plant {
  public:
@@ -109,25 +95,17 @@ class Plant {
 };
 }  // namespace
 
-const mpc::WeightSet& cycle_weights(const ReplayConfig& cfg, bool flare,
-                                    mpc::WeightSet& no_faa_storage) {
-  if (!flare) return cfg.descent;
-  if (cfg.faa) return cfg.flare;
-  no_faa_storage = cfg.flare.without_faa();
-  return no_faa_storage;
-}
-
 ReplayResult run_replay(const DeckRecording& deck, const ReplayConfig& cfg) {
   if (cfg.start_row < 0 || cfg.start_row + 1 >= deck.rows()) {
     throw std::invalid_argument("start row " + std::to_string(cfg.start_row) +
                                 " is outside the recording (" + std::to_string(deck.rows()) +
                                 " rows)");
   }
-  cfg.descent.validate();
-  cfg.flare.validate();
-  mpc::LandingMpc mpc(cfg.mpc, cfg.uav);
+  planner::PlannerParams pp = cfg.planner;
+  pp.landing_gear_height_m = cfg.uav.landing_gear_height_m;
+  planner::TrajectoryGenerator gen(pp, cfg.landing, cfg.mpc, cfg.uav);
+  const mpc::LandingMpc& mpc = gen.mpc();
   const Plant plant(cfg, mpc);
-  mpc::WeightSet no_faa;
   const uav::UavParams& u = cfg.uav;
 
   ReplayResult out;
@@ -145,46 +123,41 @@ ReplayResult run_replay(const DeckRecording& deck, const ReplayConfig& cfg) {
   for (int row = cfg.start_row; row < last; ++row) {
     const double t = deck.t[static_cast<std::size_t>(row)];
     const math::Vector12& deck_now = deck.x[static_cast<std::size_t>(row)];
-    const double d = feet_height(u, x, deck_now);
-    flare = flare || d <= cfg.flare_height_m;
+    // The deck prediction is the recorded future (rows row .. row + N, clamped).
+    planner::DeckPrediction pred;
+    pred.t0_s = t;
+    for (int k = 0; k < planner::kPredictionSamples; ++k) {
+      const auto i = static_cast<std::size_t>(std::min(row + k, last));
+      pred.pad[static_cast<std::size_t>(k)] = math::EulerState::from_vector(deck.x[i]);
+      pred.position_cov_trace_m2[static_cast<std::size_t>(k)] = 0.0;
+    }
+    pred.valid = true;
+    planner::UavPlanState ps;
+    ps.t_s = t;
+    ps.x = math::EulerState::from_vector(x);
+    const double d = planner::feet_height_above_deck(ps.x, pred.pad[0], u.landing_gear_height_m);
+    flare = flare || d <= cfg.landing.flare_height_m;
+    const mission::State state = flare ? mission::State::kFlare : mission::State::kDescent;
 
-    // Reference over the horizon: the recorded future with the approach guide.
+    const auto c0 = std::chrono::steady_clock::now();
+    const planner::PlanOutput& plan = gen.update(ps, state, pred);
+    const auto c1 = std::chrono::steady_clock::now();
+    const double us = std::chrono::duration<double, std::micro>(c1 - c0).count();
+    if (plan.status != planner::PlanStatus::kPlanned &&
+        plan.status != planner::PlanStatus::kFallback) {
+      throw std::runtime_error("replay: the planner did not plan at t = " + std::to_string(t) +
+                               " s (status " + std::to_string(static_cast<int>(plan.status)) + ")");
+    }
+    const mpc::MpcResult& res = plan.mpc;
     CycleInput in;
     in.t = t;
     in.x0 = x;
     in.u_prev = u_prev;
+    in.reference = plan.reference;
+    in.weights = gen.weights_for(state);
     in.flare = flare;
-    in.d = d;
-    in.over_pad = over_pad(cfg, x, deck_now);
-    // The approach guide (planner/approach_guide.hpp) from the feet's height and vertical
-    // speed relative to the deck. It is not floored at the deck: z and vz references stay
-    // consistent (both approaching relative to the deck) through the contact, so the UAV
-    // arrives at the approach speed instead of hovering just above the deck.
-    planner::ApproachGuideParams gp;
-    gp.v_la_mps = cfg.v_la_mps;
-    gp.v_fa_mps = cfg.v_fa_mps;
-    gp.flare_height_m = cfg.flare_height_m;
-    gp.accel_mps2 = cfg.guide_accel_mps2;
-    const planner::ApproachGuide guide =
-        planner::approach_guide(d, x(idx::kVz) - deck_now(idx::kVz), flare, gp);
-    for (int k = 1; k <= kN; ++k) {
-      const math::Vector12& dk = deck.x[static_cast<std::size_t>(std::min(row + k, last))];
-      math::Vector12 r = dk;
-      r.segment<3>(idx::kX) += deck_normal(dk) * u.landing_gear_height_m;
-      r(idx::kZ) += guide.feet_height_m[static_cast<std::size_t>(k - 1)];
-      r(idx::kVz) += guide.rate_mps[static_cast<std::size_t>(k - 1)];
-      in.reference[static_cast<std::size_t>(k - 1)] = r;
-    }
-    // With FAA, the reference the alignment can fly (tilt_alignment.hpp).
-    mpc::shape_landing_attitude(in.reference, guide.feet_height_m,
-                                cfg.faa && cfg.tilt_consistent_reference, !flare,
-                                cfg.alignment_time_s, u.gravity_mps2);
-
-    const mpc::WeightSet& w = cycle_weights(cfg, flare, no_faa);
-    const auto c0 = std::chrono::steady_clock::now();
-    const mpc::MpcResult res = mpc.solve(t, x, u_prev, in.reference, w, d, in.over_pad);
-    const auto c1 = std::chrono::steady_clock::now();
-    const double us = std::chrono::duration<double, std::micro>(c1 - c0).count();
+    in.d = plan.d_to_deck_m;
+    in.over_pad = plan.over_pad;
 
     TraceRow tr;
     tr.t = t;

@@ -4,10 +4,11 @@
 /// `deckland mpc-replay` and `deckland bench mpc` (README "mpc-replay").
 ///
 /// The UAV starts with its feet start_height above the deck at row start_row, level,
-/// with the deck's yaw and velocity, and descends with the approach-velocity reference
-/// of §4.3 (v_la down to the flare height, then v_fa, Table 3). The MPC runs once per
-/// recorded row (0.1 s); its reference over the horizon is the recorded future (a perfect
-/// predictor, as in the authors' prototype). Touchdown: the first of the four landing
+/// with the deck's yaw and velocity, and lands with planner::TrajectoryGenerator's
+/// Descent and Flare (§4.3; the landing profile's v_la down to the flare height, then v_fa,
+/// Table 3), the same generator and profile as the closed loop. The planner runs once per
+/// recorded row (0.1 s); its deck prediction over the horizon is the recorded future (a
+/// perfect predictor, as in the authors' prototype). Touchdown: the first of the four landing
 /// feet (landing_gear_height below the centre of gravity along the body z, at
 /// +-foot_half_span in x and y) reaches the deck plane.
 
@@ -16,7 +17,9 @@
 #include <vector>
 
 #include "deckland/math/euler_state.hpp"
+#include "deckland/mission/landing_profile.hpp"
 #include "deckland/mpc/landing_mpc.hpp"
+#include "deckland/planner/trajectory_generator.hpp"
 #include "deckland/uav/uav_params.hpp"
 
 namespace deckland::app {
@@ -41,19 +44,10 @@ enum class PlantKind { kLinear, kNonlinear };
 struct ReplayConfig {
   mpc::MpcParams mpc{};
   uav::UavParams uav{};
-  mpc::WeightSet descent = mpc::WeightSet::descent_table4();
-  mpc::WeightSet flare = mpc::WeightSet::flare_table4();
-  double v_la_mps = 1.0;            ///< landing approach velocity, Table 3
-  double v_fa_mps = 0.5;            ///< flare approach velocity, Table 3
-  double flare_height_m = 1.0;      ///< feet above the deck where Flare starts (design choice)
-  double pad_half_length_m = 1.25;  ///< pad 2.5 x 1.7 m, paper §5.1
-  double pad_half_width_m = 0.85;
-  bool faa = true;
-  /// The tilt-consistent touchdown reference (mpc/tilt_alignment.hpp); false gives the
-  /// paper's reference (pad position with the deck's attitude) for comparison.
-  bool tilt_consistent_reference = true;
-  double alignment_time_s = 0.5;  ///< tilt alignment before touchdown (tilt_alignment.hpp)
-  double guide_accel_mps2 = 2.0;  ///< approach guide's speed change (approach_guide.hpp)
+  /// The planner (its weights, faa, tilt_consistent_reference, the pad of paper §5.1);
+  /// the landing-gear height is taken from `uav`.
+  planner::PlannerParams planner{};
+  mission::LandingProfile landing{};  ///< the same defaults as `simulate`
   PlantKind plant = PlantKind::kLinear;
   int start_row = 183;
   double start_height_m = 5.0;
@@ -70,6 +64,7 @@ struct CycleInput {
   math::Vector12 x0 = math::Vector12::Zero();
   Eigen::Vector4d u_prev = Eigen::Vector4d::Zero();
   std::array<math::Vector12, mpc::kHorizon> reference{};
+  mpc::WeightSet weights{};  ///< the phase's weight set (TrajectoryGenerator::weights_for)
   bool flare = false;
   double d = 0.0;
   bool over_pad = true;
@@ -100,10 +95,6 @@ struct ReplayResult {
   std::vector<TraceRow> trace;
   std::vector<CycleInput> inputs;
 };
-
-/// The weight set of a cycle.
-const mpc::WeightSet& cycle_weights(const ReplayConfig& cfg, bool flare,
-                                    mpc::WeightSet& no_faa_storage);
 
 /// @throws std::invalid_argument for a start row too close to the end of the recording.
 ReplayResult run_replay(const DeckRecording& deck, const ReplayConfig& cfg);

@@ -12,6 +12,7 @@
 #include <stdexcept>
 #include <utility>
 
+#include "deckland/app/landing_profile_keys.hpp"
 #include "deckland/sea/sea_state.hpp"
 
 namespace deckland::app {
@@ -366,8 +367,6 @@ template <class V>
 void visit_mission(V& v, sim::Scenario& sc) {
   auto m = v.map("mission");
   mission::MissionParams& p = sc.mission;
-  m.number("approach_altitude_m", p.approach_altitude_m, 1.0, 200.0);
-  m.number("tracking_altitude_m", p.tracking_altitude_m, 0.5, 100.0);
   m.number("link_timeout_s", p.link_timeout_s, 0.01, 1e4);
   m.number("altitude_tolerance_m", p.altitude_tolerance_m, 0.01, 100.0);
   m.number("visual_acquire_timeout_s", p.visual_acquire_timeout_s, 0.01, 100.0);
@@ -383,7 +382,6 @@ void visit_mission(V& v, sim::Scenario& sc) {
   m.number("landing_hold_s", p.landing_hold_s, 0.0, 100.0);
   m.number("landing_fail_debounce_s", p.landing_fail_debounce_s, 0.0, 100.0);
   m.number("descent_measurement_timeout_s", p.descent_measurement_timeout_s, 0.01, 100.0);
-  m.number("flare_height_m", p.flare_height_m, 0.05, 100.0);
   m.number("flare_exit_height_m", p.flare_exit_height_m, 0.05, 100.0);
   m.number("flare_miss_radius_m", p.flare_miss_radius_m, 0.01, 100.0);
   m.number("flare_measurement_timeout_s", p.flare_measurement_timeout_s, 0.01, 100.0);
@@ -420,11 +418,7 @@ void visit_mission(V& v, sim::Scenario& sc) {
 template <class V>
 void visit_planner(V& v, planner::PlannerParams& p, sim::PlanInit& init) {
   auto m = v.map("planner");
-  m.number("landing_approach_velocity_mps", p.landing_approach_velocity_mps, 0.01, 10.0);
-  m.number("flare_approach_velocity_mps", p.flare_approach_velocity_mps, 0.01, 10.0);
   m.boolean("tilt_consistent_reference", p.tilt_consistent_reference);
-  m.number("alignment_time_s", p.alignment_time_s, 0.01, 2.0);
-  m.number("guide_accel_mps2", p.guide_accel_mps2, 0.01, 20.0);
   m.number("navigation_rate_hz", p.navigation_rate_hz, 0.1, 1000.0);
   m.number("follow_rate_hz", p.follow_rate_hz, 0.1, 1000.0);
   m.number("approach_speed_mps", p.approach_speed_mps, 0.01, 50.0);
@@ -497,6 +491,13 @@ void visit_scenario(V& v, sim::Scenario& s, std::string& description) {
   visit_uav(v, s);
   visit_sensors(v, s);
   visit_estimator(v, s);
+  {
+    // h_a, h_t, v_la, v_fa, the flare height, the guide acceleration and the alignment
+    // time: mission::LandingProfile, one range per key (kLandingProfileFields).
+    auto m = v.map("landing");
+    visit_landing_profile(m, s.landing);
+    m.finish();
+  }
   visit_mission(v, s);
   visit_planner(v, s.planner, s.plan_init);
   visit_mpc(v, s.mpc);
@@ -546,7 +547,7 @@ void validate_modules(const sim::Scenario& s, const std::string& file) {
     const sea::WaveField field(s.waves);
     s.usv.validate();
     s.boat.autopilot.validate();
-    s.mission.validate();
+    s.mission.validate(s.landing);
     s.touchdown.validate();
     s.feasibility.validate();
     s.planner.validate();
@@ -617,9 +618,6 @@ LoadedScenario load_scenario(const ScenarioSource& source,
   visit_scenario(reader, s, out.description);
   root.finish();
 
-  // Table 3's h_a and h_t are one setting for the state machine and the planner.
-  s.planner.approach_altitude_m = s.mission.approach_altitude_m;
-  s.planner.tracking_altitude_m = s.mission.tracking_altitude_m;
   s.planner.faa = s.method == sim::Method::kMpcFaa;
   validate_modules(s, source.path);
   return out;

@@ -1,5 +1,7 @@
 #include "deckland/app/simulate.hpp"
 
+#include "deckland/app/landing_profile_keys.hpp"
+
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -273,6 +275,7 @@ nlohmann::json run_json(const LoadedScenario& loaded, const SimulationResult& ru
                       {"randomized", randomized},
                       {"scenario", scenario_to_json(loaded.scenario)},
                       {"success_criteria", success_criteria_json(loaded.scenario)},
+                      {"landing_profile", landing_profile_json(r.landing_profile)},
                       {"touchdown", r.touchdown},
                       {"success", r.success},
                       {"outcome", sim::to_string(r.outcome)},

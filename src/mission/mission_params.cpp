@@ -30,9 +30,11 @@ void at_least(double v, double lo, const char* field, const char* lo_name) {
 
 }  // namespace
 
-void MissionParams::validate() const {
-  positive(approach_altitude_m, "approach_altitude_m");
-  positive(tracking_altitude_m, "tracking_altitude_m");
+void MissionParams::validate(const LandingProfile& profile) const {
+  profile.validate();
+  const double approach_altitude_m = profile.approach_altitude_m;
+  const double tracking_altitude_m = profile.tracking_altitude_m;
+  const double flare_height_m = profile.flare_height_m;
   positive(link_timeout_s, "link_timeout_s");
   positive(altitude_tolerance_m, "altitude_tolerance_m");
   at_least(altitude_exit_tolerance_m, altitude_tolerance_m, "altitude_exit_tolerance_m",
@@ -59,7 +61,6 @@ void MissionParams::validate() const {
   non_negative(landing_hold_s, "landing_hold_s");
   non_negative(landing_fail_debounce_s, "landing_fail_debounce_s");
   positive(descent_measurement_timeout_s, "descent_measurement_timeout_s");
-  positive(flare_height_m, "flare_height_m");
   require(std::isfinite(flare_exit_height_m) && flare_exit_height_m > flare_height_m,
           "flare_exit_height_m", "> flare_height_m (" + std::to_string(flare_height_m) + ")",
           flare_exit_height_m);

@@ -39,8 +39,9 @@ const MissionEvent& EventLog::operator[](std::size_t i) const {
 }
 
 // ---------------------------------------------------------------------------------------
-MissionStateMachine::MissionStateMachine(const MissionParams& params) : params_(params) {
-  params_.validate();
+MissionStateMachine::MissionStateMachine(const MissionParams& params, const LandingProfile& profile)
+    : params_(params), profile_(profile) {
+  params_.validate(profile_);
 }
 
 void MissionStateMachine::reset() {
@@ -80,17 +81,17 @@ void MissionStateMachine::evaluate_guards(const MissionInput& in) {
 
   g.link_fresh = fresh(t, in.t_last_link_s, p.link_timeout_s);
   g.uav_ready = in.landing_requested && in.uav_flying && g.link_fresh;
-  g.altitude_reached = std::abs(z - p.approach_altitude_m) < p.altitude_tolerance_m;
+  g.altitude_reached = std::abs(z - profile_.approach_altitude_m) < p.altitude_tolerance_m;
   g.usv_visible = fresh(t, in.t_last_visual_s, p.visual_acquire_timeout_s);
   g.usv_followable = fresh(t, in.t_last_visual_s, p.follow_visual_timeout_s);
   g.stable_above = d < p.stable_radius_m &&
-                   std::abs(h - p.tracking_altitude_m) < p.stable_height_tolerance_m &&
+                   std::abs(h - profile_.tracking_altitude_m) < p.stable_height_tolerance_m &&
                    v_rel_xy < p.stable_speed_mps;
   g.pad_close = d < p.landing_radius_m;
   g.prediction_feasible = in.prediction_feasible;
   g.covariance_ok = in.pad_position_cov_trace_m2 < p.covariance_trace_max_m2;
   g.landing_conditions = g.pad_close && g.prediction_feasible && g.covariance_ok;
-  g.flare_height_reached = h < p.flare_height_m;
+  g.flare_height_reached = h < profile_.flare_height_m;
   g.touchdown = in.touchdown_detected;
   g.over_pad = d < p.over_pad_radius_m;
   g.below_min_altitude = z < p.min_altitude_m;
@@ -101,7 +102,7 @@ void MissionStateMachine::evaluate_guards(const MissionInput& in) {
 MissionStateMachine::Target MissionStateMachine::follow_lost_target(double z) const {
   // Fig. 3 cascade: "USV visible" NO -> "altitude reached"? YES -> Approach, NO -> "UAV
   // ready"? YES -> Get altitude, NO -> Idle. "Reached" here uses the exit tolerance.
-  if (std::abs(z - params_.approach_altitude_m) <= params_.altitude_exit_tolerance_m) {
+  if (std::abs(z - profile_.approach_altitude_m) <= params_.altitude_exit_tolerance_m) {
     return {State::kApproach, Reason::kUsvLost};
   }
   if (guards_.uav_ready) return {State::kGetAltitude, Reason::kUsvLost};
@@ -148,7 +149,7 @@ bool MissionStateMachine::evaluate_transition(const MissionInput& in, Target& ta
 
     case State::kApproach:
       if (g.usv_visible) return go(State::kTracking, Reason::kUsvVisible);
-      if (!(std::abs(z - p.approach_altitude_m) <= p.altitude_exit_tolerance_m)) {
+      if (!(std::abs(z - profile_.approach_altitude_m) <= p.altitude_exit_tolerance_m)) {
         return g.uav_ready ? go(State::kGetAltitude, Reason::kAltitudeLost)
                            : go(State::kIdle, Reason::kUavNotReady);
       }
@@ -173,7 +174,7 @@ bool MissionStateMachine::evaluate_transition(const MissionInput& in, Target& ta
       const double v_rel_xy = (in.v_w_uav - in.v_w_pad).head<2>().norm();
       const bool still_stable =
           d <= p.stable_exit_radius_m &&
-          std::abs(h - p.tracking_altitude_m) <= p.stable_height_exit_tolerance_m &&
+          std::abs(h - profile_.tracking_altitude_m) <= p.stable_height_exit_tolerance_m &&
           v_rel_xy <= p.stable_exit_speed_mps;
       if (held(!still_stable, t, p.stable_exit_debounce_s, not_stable_since_)) {
         return go(State::kTracking, Reason::kNotStableAbove);

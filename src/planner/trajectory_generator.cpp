@@ -29,15 +29,6 @@ bool finite(const math::EulerState& s) {
   return s.to_vector().allFinite();
 }
 
-/// Vertical height of point p above the plane through the pad with the pad's normal.
-double height_above_plane(const Eigen::Vector3d& p, const math::EulerState& pad) {
-  const Eigen::Vector3d n = math::rotation_from_euler(pad.euler).col(2);
-  if (n.z() < 0.2) {  // a deck tilted beyond ~78 deg: the vertical distance is meaningless
-    return p.z() - pad.p_w.z();
-  }
-  return n.dot(p - pad.p_w) / n.z();
-}
-
 bool is_navigation(State s) {
   return s == State::kGetAltitude || s == State::kApproach || s == State::kClimb;
 }
@@ -66,19 +57,12 @@ void PlannerParams::validate() const {
                                   ": expected a positive number, got " + std::to_string(v));
     }
   };
-  positive(approach_altitude_m, "approach_altitude_m");
-  positive(tracking_altitude_m, "tracking_altitude_m");
-  positive(landing_approach_velocity_mps, "landing_approach_velocity_mps");
-  positive(flare_approach_velocity_mps, "flare_approach_velocity_mps");
   positive(navigation_rate_hz, "navigation_rate_hz");
   positive(follow_rate_hz, "follow_rate_hz");
   positive(approach_speed_mps, "approach_speed_mps");
   positive(climb_speed_mps, "climb_speed_mps");
   positive(pad_half_length_m, "pad_half_length_m");
   positive(pad_half_width_m, "pad_half_width_m");
-  positive(flare_height_m, "flare_height_m");
-  positive(alignment_time_s, "alignment_time_s");
-  positive(guide_accel_mps2, "guide_accel_mps2");
   if (!(flare_floor_m >= 0.0) || !(landing_gear_height_m >= 0.0) || !(over_pad_margin_m >= 0.0)) {
     throw std::invalid_argument(
         "PlannerParams: flare_floor_m, landing_gear_height_m and over_pad_margin_m must be >= 0");
@@ -90,15 +74,18 @@ void PlannerParams::validate() const {
 }
 
 TrajectoryGenerator::TrajectoryGenerator(const PlannerParams& params,
+                                         const mission::LandingProfile& profile,
                                          const mpc::MpcParams& mpc_params,
                                          const uav::UavParams& uav)
     : params_(params),
+      profile_(profile),
       mpc_(mpc_params, uav),
       flare_weights_(params.faa ? params.weights.flare : params.weights.flare.without_faa()),
       gravity_mps2_(uav.gravity_mps2),
       t_last_plan_s_(-std::numeric_limits<double>::infinity()),
       u_prev_(Eigen::Vector4d::Constant(mpc_.u_hover())) {
   params_.validate();
+  profile_.validate();
 }
 
 void TrajectoryGenerator::reset() {
@@ -133,9 +120,17 @@ bool TrajectoryGenerator::due(double t_s, State state) const {
   return t_s - t_last_plan_s_ >= 1.0 / rate - 1e-9;
 }
 
+double height_above_plane(const Eigen::Vector3d& p, const math::EulerState& pad) {
+  const Eigen::Vector3d n = math::rotation_from_euler(pad.euler).col(2);
+  if (n.z() < 0.2) {  // a deck tilted beyond ~78 deg: the vertical distance is meaningless
+    return p.z() - pad.p_w.z();
+  }
+  return n.dot(p - pad.p_w) / n.z();
+}
+
 double TrajectoryGenerator::feet_height_above_deck(const math::EulerState& uav,
                                                    const math::EulerState& pad) const {
-  return height_above_plane(uav.p_w, pad) - params_.landing_gear_height_m;
+  return planner::feet_height_above_deck(uav, pad, params_.landing_gear_height_m);
 }
 
 bool TrajectoryGenerator::over_pad(const math::EulerState& uav, const math::EulerState& pad) const {
@@ -159,14 +154,8 @@ bool TrajectoryGenerator::build_reference(const UavPlanState& uav, State state,
   ApproachGuide guide;
   if (deck.valid && landing) {
     const math::EulerState pad_now = deck.at(uav.t_s);
-    ApproachGuideParams gp;
-    gp.v_la_mps = params_.landing_approach_velocity_mps;
-    gp.v_fa_mps = params_.flare_approach_velocity_mps;
-    gp.flare_height_m = params_.flare_height_m;
-    gp.accel_mps2 = params_.guide_accel_mps2;
-    gp.floor_m = -params_.flare_floor_m;
     guide = approach_guide(height_above_plane(x.p_w, pad_now) - g, x.v_w.z() - pad_now.v_w.z(),
-                           state != State::kDescent, gp);
+                           state != State::kDescent, profile_, -params_.flare_floor_m);
   }
   for (int i = 0; i < mpc::kHorizon; ++i) {
     const double tk = (i + 1) * mpc::kStepS;
@@ -179,8 +168,8 @@ bool TrajectoryGenerator::build_reference(const UavPlanState& uav, State state,
       case State::kGetAltitude:
       case State::kClimb: {
         const double target_z = state == State::kClimb
-                                    ? std::max(params_.approach_altitude_m, x.p_w.z())
-                                    : params_.approach_altitude_m;
+                                    ? std::max(profile_.approach_altitude_m, x.p_w.z())
+                                    : profile_.approach_altitude_m;
         const double dz = target_z - x.p_w.z();
         const double step = std::min(std::abs(dz), params_.climb_speed_mps * tk);
         r.segment<2>(idx::kX) = x.p_w.head<2>();
@@ -208,7 +197,7 @@ bool TrajectoryGenerator::build_reference(const UavPlanState& uav, State state,
                                              : Eigen::Vector2d(pad.p_w.head<2>());
         r.segment<2>(idx::kVx) = dist > reach ? Eigen::Vector2d(params_.approach_speed_mps * dir)
                                               : Eigen::Vector2d(pad.v_w.head<2>());
-        r(idx::kZ) = params_.approach_altitude_m;
+        r(idx::kZ) = profile_.approach_altitude_m;
         r(idx::kYaw) = dist > 2.0 ? std::atan2(to_usv.y(), to_usv.x()) : pad.euler.z();
         break;
       }
@@ -217,10 +206,10 @@ bool TrajectoryGenerator::build_reference(const UavPlanState& uav, State state,
         if (!have_deck) {
           return false;
         }
-        r.segment<3>(idx::kX) = pad.p_w + Eigen::Vector3d(0, 0, params_.tracking_altitude_m);
+        r.segment<3>(idx::kX) = pad.p_w + Eigen::Vector3d(0, 0, profile_.tracking_altitude_m);
         r.segment<3>(idx::kVx) = pad.v_w;
         r(idx::kVz) = 0.0;  // hold h_t above the mean deck, not its heave
-        r(idx::kZ) = deck.at(uav.t_s).p_w.z() + params_.tracking_altitude_m;
+        r(idx::kZ) = deck.at(uav.t_s).p_w.z() + profile_.tracking_altitude_m;
         r(idx::kYaw) = pad.euler.z();
         r(idx::kYawRate) = pad.euler_rate.z();
         break;
@@ -259,7 +248,7 @@ bool TrajectoryGenerator::build_reference(const UavPlanState& uav, State state,
   if (landing) {
     mpc::shape_landing_attitude(ref, guide.feet_height_m,
                                 params_.faa && params_.tilt_consistent_reference,
-                                state == State::kDescent, params_.alignment_time_s, gravity_mps2_);
+                                state == State::kDescent, profile_.alignment_time_s, gravity_mps2_);
   }
   return true;
 }

@@ -18,6 +18,7 @@ list(APPEND DECKLAND_SIM_DEPS deckland::control)
 list(APPEND DECKLAND_SIM_DEPS deckland::mpc)
 list(APPEND DECKLAND_SIM_DEPS deckland::uav)
 list(APPEND DECKLAND_SIM_DEPS deckland::baseline)
+list(APPEND DECKLAND_SIM_DEPS deckland::onboard)
 
 set(DECKLAND_SIM_TEST_DEPS deckland::sim deckland::control)
 

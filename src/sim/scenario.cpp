@@ -44,18 +44,6 @@ std::string_view to_string(BoatMode m) {
   return "unknown";
 }
 
-std::string_view to_string(PlanInit::Mode m) {
-  switch (m) {
-    case PlanInit::Mode::kMeasured:
-      return "measured";
-    case PlanInit::Mode::kReferenceAttitude:
-      return "reference_attitude";
-    case PlanInit::Mode::kReference:
-      return "reference";
-  }
-  return "unknown";
-}
-
 estimation::UsvEstimatorParams Scenario::paper_estimator_params() {
   estimation::UsvEstimatorParams p;
   const usv::UsvParams boat{};
@@ -70,25 +58,6 @@ estimation::UsvEstimatorParams Scenario::run_estimator_params() const {
   if (p.gnss_white_std_v_m <= 0.0) p.gnss_white_std_v_m = usv_gnss.sigma_white_v_m;
   if (p.imu_heading_white_std_rad <= 0.0) p.imu_heading_white_std_rad = usv_imu.sigma_att_white_rad;
   return p;
-}
-
-mission::MissionParams Scenario::paper_mission_params() {
-  mission::MissionParams m;
-  m.flare_measurement_timeout_s = 2.5;
-  // Flare height: the paper gives none (MissionParams' default is 1 m). The FAA weights of
-  // Table 4 act within ~0.5 m of the deck (e^(-10 d), e^(-20 d)) and the tilt alignment
-  // takes 0.5 s, 0.25 m at v_fa = 0.5 m/s. Below ~1.3 m the 1 m tag has left the camera's
-  // view, below 1 m UVDAR's LEDs, so the last part is flown on prediction while the UAV's
-  // odometry drifts: a lower flare lands closer, a higher one aligns better. Measured
-  // (drift-moderate, 100 runs: position mean / roll std / landing median; comparison
-  // setup (0.8, 5), the steepest, the same 100 seeds: roll-error failures):
-  //   0.6 m: 0.118 m / 2.46 deg / 7.59 s; 8 failures
-  //   0.8 m: 0.129 m / 1.73 deg / 7.81 s; 4 failures
-  //   1.0 m: 0.140 m / 1.41 deg / 8.02 s; 3 failures
-  // 0.8 m keeps the position and the landing time within the paper's and the rough-sea
-  // failures at its level.
-  m.flare_height_m = 0.8;
-  return m;
 }
 
 control::FlightControllerParams Scenario::paper_controller_params() {

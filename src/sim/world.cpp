@@ -7,6 +7,7 @@
 #include <memory>
 
 #include "deckland/math/rotation.hpp"
+#include "deckland/sim/pilot_setup.hpp"
 #include "world_impl.hpp"
 #include "world_setup.hpp"
 
@@ -15,37 +16,8 @@ namespace deckland::sim {
 using detail::controller_params;
 using detail::euler_state_of;
 using detail::flight_params;
-using detail::mission_params;
-using detail::planner_params;
 using detail::start_follow_altitude;
 using detail::steps_per;
-using detail::touchdown_params;
-
-std::string_view to_string(Outcome o) {
-  switch (o) {
-    case Outcome::kSuccess:
-      return "success";
-    case Outcome::kWaterContact:
-      return "water_contact";
-    case Outcome::kHullContact:
-      return "hull_contact";
-    case Outcome::kOutsidePad:
-      return "outside_pad";
-    case Outcome::kImpactTooFast:
-      return "impact_too_fast";
-    case Outcome::kRollError:
-      return "roll_error";
-    case Outcome::kPitchError:
-      return "pitch_error";
-    case Outcome::kTimeLimit:
-      return "time_limit";
-    case Outcome::kAborted:
-      return "aborted";
-    case Outcome::kDiverged:
-      return "diverged";
-  }
-  return "unknown";
-}
 
 std::uint64_t stream_seed(std::uint64_t seed, std::uint64_t stream) {
   // SplitMix64 over (seed, stream): distinct streams of one seed are independent, and
@@ -103,19 +75,12 @@ World::Impl::Impl(const Scenario& s, std::uint64_t sd)
       uvdar(s.uvdar, stream_seed(sd, kUvdar), 0.0),
       uav_imu(s.uav_imu, stream_seed(sd, kUavImu)),
       range_finder(s.range_finder, stream_seed(sd, kRangeFinder)),
-      est(s.run_estimator_params()),
-      feasibility(s.feasibility),
-      msm(mission_params(s)),
-      detector(touchdown_params(s)),
-      planner(planner_params(s), s.mpc, s.uav),
+      pilot(make_pilot(s)),
       controller(controller_params(s)),
-      ne(s.method == Method::kMpcNe ? std::make_unique<MpcNePilot>(s) : nullptr),
       uav(flight_params(s), stream_seed(sd, kFlight)),
       surfaces(waves, s.usv) {
-  feasibility.validate();
   result.seed = sd;
-  n_slow_prediction =
-      std::max(1, static_cast<int>(std::lround(s.rates.mission_hz / s.planner.navigation_rate_hz)));
+  result.landing_profile = pilot->landing_profile();
   result.events.reserve(mission::EventLog::kCapacity);
   start_boat();
   run_history();
@@ -163,7 +128,10 @@ void World::Impl::run_history() {
   long i = 0;
   while (!finished && boat.time() < -1e-9) {
     step_boat();
-    if (++i % n_adv == 0) feed_estimator(boat.time());
+    if (++i % n_adv == 0) {
+      feed_pilot(boat.time());
+      pilot->advance_estimation(boat.time());
+    }
   }
   boat_ahead_of(0.0);
 }
@@ -241,7 +209,7 @@ bool World::finished() const {
   return impl_->finished;
 }
 mission::State World::mission_state() const {
-  return impl_->msm.state();
+  return impl_->pilot->mission().state();
 }
 const RunResult& World::result() const {
   return impl_->result;

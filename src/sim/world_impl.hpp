@@ -2,10 +2,11 @@
 /// @file
 /// (internal to deckland_sim) The state of the closed-loop world (world.hpp) and its
 /// per-tick steps, implemented by concern: world.cpp (construction, the boat and the
-/// tick's order), world_estimation.cpp (measurements into the estimator, the deck
-/// prediction), world_uav.cpp (the UAV's sensors, the mission cycle and planning, the
-/// control loops) and world_metrics.cpp (contacts, the touchdown metrics, the end of the
-/// run and the trace).
+/// tick's order), world_estimation.cpp (the arrived measurements into the on-board
+/// pilot), world_uav.cpp (the UAV's sensors, the pilot's cycle, the control loops) and
+/// world_metrics.cpp (contacts, the touchdown metrics, the end of the run and the trace).
+/// The on-board stack is one onboard::Pilot (sim/pilot_setup.hpp makes it): the world
+/// feeds it what the UAV receives and flies its trajectories, and never looks inside it.
 
 #include <Eigen/Core>
 
@@ -16,13 +17,7 @@
 #include <string_view>
 
 #include "deckland/control/flight_controller.hpp"
-#include "deckland/estimation/usv_estimator.hpp"
-#include "deckland/estimation/usv_predictor.hpp"
-#include "deckland/mission/feasibility.hpp"
-#include "deckland/mission/state_machine.hpp"
-#include "deckland/mission/touchdown_detector.hpp"
-#include "deckland/planner/deck_prediction.hpp"
-#include "deckland/planner/trajectory_generator.hpp"
+#include "deckland/onboard/pilot.hpp"
 #include "deckland/sea/wave_field.hpp"
 #include "deckland/sensing/apriltag.hpp"
 #include "deckland/sensing/comm_link.hpp"
@@ -30,7 +25,6 @@
 #include "deckland/sensing/usv_sensors.hpp"
 #include "deckland/sensing/uvdar.hpp"
 #include "deckland/sim/boat_run.hpp"
-#include "deckland/sim/mpc_ne_pilot.hpp"
 #include "deckland/sim/uav_flight_sim.hpp"
 #include "deckland/sim/uav_sensors.hpp"
 #include "deckland/sim/world.hpp"
@@ -78,24 +72,9 @@ struct World::Impl {
   ImuSample imu_sample{};
   RangeSample range_sample{};
 
-  // --- estimation, mission, planning, control -------------------------------------------------
-  estimation::UsvEstimator est;
-  estimation::UsvPredictor predictor;
-  estimation::PadPrediction pad_pred{};
-  planner::DeckPrediction deck_pred{};
-  mission::FeasibilityLimits feasibility;
-  mission::MissionStateMachine msm;
-  mission::TouchdownDetector detector;
-  planner::TrajectoryGenerator planner;
+  // --- the on-board stack and the flight controller -------------------------------------
+  std::unique_ptr<onboard::Pilot> pilot;  ///< sim::make_pilot(sc): the scenario's method
   control::FlightController controller;
-  std::unique_ptr<MpcNePilot> ne;  ///< Method::kMpcNe only (mpc_ne_pilot.hpp)
-  double t_last_link = kNaN;
-  double t_last_visual = kNaN;
-  double t_last_range_fed = -std::numeric_limits<double>::infinity();
-  mission::State state = mission::State::kIdle;
-  mpc::Trajectory last_plan{};  ///< the last plan the tracker accepted
-  long mission_cycles = 0;
-  int n_slow_prediction = 1;  ///< mission cycles per prediction in NAVIGATION
 
   // --- UAV physics ---------------------------------------------------------------------------
   UavFlightSim uav;
@@ -115,14 +94,6 @@ struct World::Impl {
   TraceRow row{};
   double solve_us_pending = kNaN;  ///< solve time of a plan not yet in a trace row [us]
 
-  // --- boat ------------------------------------------------------------------------------
-
-  // --- estimation ------------------------------------------------------------------------
-
-  // --- UAV side --------------------------------------------------------------------------
-
-  // --- contact, metrics, end -----------------------------------------------------------
-
   // --- methods (world.cpp, world_estimation.cpp, world_uav.cpp, world_metrics.cpp) ---
   Impl(const Scenario& s, std::uint64_t sd);
   static const Scenario& validated(const Scenario& s) {
@@ -141,31 +112,17 @@ struct World::Impl {
   /// The boat's history before t = 0: boat, sensors, link, estimator.
   void run_history();
   void start_uav();
-  /// Delivers every measurement that has arrived by t_now and advances the estimator.
-  void feed_estimator(double t_now);
+  /// Delivers every boat and visual measurement that has arrived by t_now to the pilot.
+  void feed_pilot(double t_now);
   /// True if a point r_p in the pad frame lies over the pad rectangle shrunk by margin_m.
   bool inside_pad(const Eigen::Vector3d& r_p, double margin_m) const {
     return std::abs(r_p.x()) <= 0.5 * sc.usv.pad.length_m - margin_m &&
            std::abs(r_p.y()) <= 0.5 * sc.usv.pad.width_m - margin_m;
   }
-  /// The range finder's return as a deck-height measurement (sensing::DeckRangeMeasurement),
-  /// placed in W with the odometry, when the beam's hit point falls on the predicted pad
-  /// (shrunk by 0.2 m: elsewhere it may be the hull's edge or the water).
-  void feed_deck_range();
-  void count_add(estimation::AddResult r) {
-    if (r != estimation::AddResult::kQueued) ++result.counters.estimator_add_rejected;
-  }
-  /// The estimator's prediction as the planner's DeckPrediction (k = 0..N at 0.1 s).
-  void update_prediction(double t_now);
-  double cov_trace_at(double tq) const;
-  bool prediction_feasible() const;
   sensing::BodyTruth uav_truth() const;
-  math::EulerState uav_estimate() const;
   math::EulerState uav_truth_state() const;
   void sample_uav_sensors();
   void mission_cycle(TraceSink* sink);
-  /// The MPC's initial state (Scenario::plan_init): x holds the odometry on entry.
-  void plan_initial_state(double tq, math::EulerState& x);
   void on_transition(const mission::MissionEvent& e);
   control::UavState controller_state() const;
   void control_step();

@@ -75,7 +75,7 @@ void World::Impl::compute_metrics(const UavBodyState& s, double tc) {
   m.yaw_error_deg = math::wrap_angle(e_uav.z() - e_pad.z()) * kRadToDeg;
   m.landing_duration_s = tc - t_last_descent;  // NaN without a Descent
   m.total_time_s = tc;
-  if (deck_pred.valid) {
+  if (const planner::DeckPrediction& deck_pred = pilot->deck_prediction(); deck_pred.valid) {
     result.pad_estimate_error_w = deck_pred.at(tc).p_w - p_pad;
   }
   const SuccessCriteria& sc_ = sc.success;
@@ -101,25 +101,14 @@ void World::Impl::finish() {
   if (finished) return;
   finished = true;
   result.end_time_s = t;
-  result.final_state = msm.state();
-  result.metrics.aborted_landings = msm.aborted_landings();
+  result.final_state = pilot->mission().state();
+  result.metrics.aborted_landings = pilot->mission().aborted_landings();
   if (!result.touchdown && std::isnan(result.metrics.total_time_s)) {
     result.metrics.total_time_s = t;
   }
   result.success = result.touchdown && result.outcome == Outcome::kSuccess;
   RunCounters& c = result.counters;
-  for (int i = 0; i < estimation::kNumChannels; ++i) {
-    const estimation::ChannelCounters& cc = est.counters(static_cast<estimation::Channel>(i));
-    c.estimator_gated += static_cast<long>(cc.gated);
-    c.estimator_forced += static_cast<long>(cc.forced);
-    c.estimator_accepted += static_cast<long>(cc.accepted);
-  }
-  c.wave_identifications = est.identifications();
-  if (ne) {
-    c.wave_identifications = ne->estimator().fft_count();
-    c.estimator_accepted = ne->tags_used();
-    c.estimator_add_rejected = ne->tags_rejected();
-  }
+  static_cast<onboard::PilotCounters&>(c) = pilot->counters();
   c.link_sent = static_cast<long>(link.sent());
   c.link_lost = static_cast<long>(link.lost());
   c.queue_overflows =
@@ -131,6 +120,7 @@ void World::Impl::trace(TraceSink& sink) {
   row.t_s = t;
   row.uav = uav_truth_state();
   row.deck = pad_truth_at(t);
+  const planner::DeckPrediction& deck_pred = pilot->deck_prediction();
   if (deck_pred.valid) {
     row.pad_estimate = deck_pred.pad[0];
     row.pad_cov_trace_m2 = deck_pred.position_cov_trace_m2[0];
@@ -143,22 +133,18 @@ void World::Impl::trace(TraceSink& sink) {
   row.ref_v_w = r.v_w;
   row.ref_a_w = r.a_w;
   row.ref_heading_rad = r.heading_rad;
-  row.state = msm.state();
-  row.phase = msm.phase();
-  const planner::PlanOutput& plan = planner.last();
+  row.state = pilot->mission().state();
+  row.phase = pilot->mission().phase();
+  const onboard::PlanSummary& plan = pilot->last_output().plan;
   row.plan_status = plan.status;
-  row.mpc_status = plan.mpc.status;
-  row.mpc_iterations = plan.mpc.iterations;
+  row.mpc_status = plan.mpc_status;
+  row.mpc_iterations = plan.iterations;
   row.d_to_deck_m = plan.d_to_deck_m;
-  if (ne) {
-    row.plan_status = ne->planner().last().status;
-    row.d_to_deck_m = ne->planner().last().feet_height_above_deck_m;
-  }
   row.thrust_cmd_n = rotor_cmd.armed ? controller.command().allocation.achieved.thrust_n : 0.0;
   row.feet_in_contact = uav.contact().feet_in_contact;
-  row.t_last_visual_s = t_last_visual;
-  row.t_last_link_s = t_last_link;
-  row.touchdown_detected = detector.touchdown();
+  row.t_last_visual_s = pilot->t_last_visual_s();
+  row.t_last_link_s = pilot->t_last_link_s();
+  row.touchdown_detected = pilot->touchdown().touchdown();
   row.rotor_omega_radps = uav.state().rotor_omega_radps;
   row.solve_us = solve_us_pending;
   solve_us_pending = kNaN;

@@ -1,10 +1,9 @@
 #pragma once
 /// @file
 /// (internal to deckland_sim) The module parameters of a scenario's closed-loop run: what
-/// World::Impl hands to the flight simulator, the controller, the touchdown detector, the
-/// planner and the state machine, where the scenario's blocks are joined (the UAV's mass
-/// into the controller and the detector, the pad's size into the planner, the method's
-/// switch).
+/// World::Impl hands to the flight simulator and the controller, where the scenario's
+/// blocks are joined (the UAV's mass into the controller). The on-board stack's are in
+/// sim/pilot_setup.hpp.
 
 #include <Eigen/Core>
 
@@ -12,9 +11,6 @@
 
 #include "deckland/control/flight_controller.hpp"
 #include "deckland/math/euler_state.hpp"
-#include "deckland/mission/mission_params.hpp"
-#include "deckland/mission/touchdown_detector.hpp"
-#include "deckland/planner/trajectory_generator.hpp"
 #include "deckland/sim/scenario.hpp"
 #include "deckland/sim/uav_flight_sim.hpp"
 
@@ -32,20 +28,8 @@ FlightSimParams flight_params(const Scenario& s);
 /// Scenario::controller_from_uav.
 control::FlightControllerParams controller_params(const Scenario& s);
 
-/// The touchdown detector with the UAV's mass and motor lag, and the range finder's
-/// reading when standing on the deck.
-mission::TouchdownParams touchdown_params(const Scenario& s);
-
 /// The start altitude of StartPhase::kFollow: h_t above the still-water pad.
 double start_follow_altitude(const Scenario& s);
-
-/// The planner: the pad's size, the gear height, the mission's flare height, and FAA on
-/// or off by the method (the single switch point of the method).
-planner::PlannerParams planner_params(const Scenario& s);
-
-/// The state machine: MPC-NE keeps MissionParams' 1 m flare; kFollow passes Get altitude
-/// and Approach at once.
-mission::MissionParams mission_params(const Scenario& s);
 
 /// A body's pose, velocity and body rates as ZYX Euler angles and Euler rates.
 math::EulerState euler_state_of(const Eigen::Vector3d& p, const Eigen::Matrix3d& R,

@@ -11,12 +11,12 @@
 
 #include <limits>
 
+#include "deckland/mission/landing_profile.hpp"
+
 namespace deckland::mission {
 
 struct MissionParams {
-  // --- Table 3 of the paper -------------------------------------------------------------
-  double approach_altitude_m = 15.0;  ///< h_a, Table 3 [m, world z]
-  double tracking_altitude_m = 7.0;   ///< h_t, Table 3 [m above the deck]
+  // h_a, h_t and the flare height are the landing profile's (landing_profile.hpp).
 
   // --- UAV ready (Idle -> Get altitude) -------------------------------------------------
   /// USV link data older than this is "not received" [s]. 1 s is ten messages of a 10 Hz
@@ -86,10 +86,7 @@ struct MissionParams {
   /// the 2 s MPC horizon the prediction is already trusted over (§5.3), 1 m at v_la.
   double descent_measurement_timeout_s = 1.0;
 
-  // --- Flare height reached (Descent -> Flare) -------------------------------------------
-  /// Height above the deck at which the flare starts [m]. 1 m (0.85 m of foot clearance
-  /// with the 0.15 m gear): ~2 s at v_fa = 0.5 m/s, one MPC horizon for the FAA weights.
-  double flare_height_m = 1.0;
+  // --- Flare height reached (Descent -> Flare): LandingProfile::flare_height_m -----------
   /// Flare -> Descent when the height above the deck exceeds this [m] (hysteresis: a
   /// deck falling away in a wave trough must not flip the state at 1 m).
   double flare_exit_height_m = 2.0;
@@ -103,9 +100,14 @@ struct MissionParams {
   /// ... checked only below this height above the deck [m]; higher up the flare can still
   /// correct. Equal to flare_exit_height_m by default, i.e. everywhere in Flare.
   double flare_miss_height_m = 2.0;
-  /// Pad lost: no visual measurement within this [s]. 1 s is half the flare and half the
-  /// MPC horizon; close to the deck the tag may leave the camera's field of view briefly.
-  double flare_measurement_timeout_s = 1.0;
+  /// Pad lost: no visual measurement within this [s]. The flare starts at the landing
+  /// profile's 0.8 m, where neither visual sensor can see the pad any more: the 1 m AprilTag
+  /// fills the 42 deg vertical field of view of the D435 below 0.5 / tan(21 deg) = 1.3 m
+  /// from the camera, and UVDAR's minimum range is 1 m (sensing/ defaults). The flare takes
+  /// ~1.7 s at v_fa = 0.5 m/s plus the deck's heave, so a 1 s timeout declared the pad lost
+  /// before touchdown (measured: every flare of a calm-sea run aborted). 2.5 s covers the
+  /// flare; the predictor's 2 s horizon (and the range finder's deck returns) bridge it.
+  double flare_measurement_timeout_s = 2.5;
 
   // --- Minimum-altitude guard ------------------------------------------------------------
   /// Below this world z the UAV climbs, in every airborne state except Get altitude (which
@@ -127,9 +129,10 @@ struct MissionParams {
   double mission_timeout_s = std::numeric_limits<double>::infinity();
 
   /// Throws std::invalid_argument naming the first bad field: non-finite or non-positive
-  /// values, exit thresholds tighter than entry thresholds, h_a not above the min
-  /// altitude, h_t not above the flare exit height, and so on.
-  void validate() const;
+  /// values, exit thresholds tighter than entry thresholds, and, with the landing profile,
+  /// h_a not above the min altitude, h_t not above the flare exit height, the flare exit
+  /// not above the flare height, and so on.
+  void validate(const LandingProfile& profile) const;
 };
 
 }  // namespace deckland::mission

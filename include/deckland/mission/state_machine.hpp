@@ -136,7 +136,7 @@ class EventLog {
 class MissionStateMachine {
  public:
   /// @throws std::invalid_argument if params.validate() does.
-  explicit MissionStateMachine(const MissionParams& params = {});
+  MissionStateMachine(const MissionParams& params, const LandingProfile& profile);
 
   /// One cycle. Never throws, never allocates. At most one transition per call.
   MissionOutput update(const MissionInput& in);
@@ -153,6 +153,7 @@ class MissionStateMachine {
   const GuardStatus& guards() const { return guards_; }
   const EventLog& events() const { return log_; }
   const MissionParams& params() const { return params_; }
+  const LandingProfile& profile() const { return profile_; }
 
  private:
   struct Target {
@@ -166,6 +167,7 @@ class MissionStateMachine {
   static bool held(bool cond, double t, double hold_s, double& since);
 
   MissionParams params_;
+  LandingProfile profile_;
   State state_ = State::kIdle;
   double t_last_ = detail::kNaN;
   double t_state_entry_ = detail::kNaN;

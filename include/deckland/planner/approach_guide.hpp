@@ -11,28 +11,23 @@
 #include <array>
 #include <limits>
 
+#include "deckland/mission/landing_profile.hpp"
 #include "deckland/mpc/trajectory.hpp"
 
 namespace deckland::planner {
-
-struct ApproachGuideParams {
-  double v_la_mps = 1.0;        ///< landing approach velocity, Table 3 [m/s]
-  double v_fa_mps = 0.5;        ///< flare approach velocity, Table 3 [m/s]
-  double flare_height_m = 1.0;  ///< feet height where v_la turns to v_fa [m]
-  double accel_mps2 = 2.0;      ///< largest change of the guide's speed [m/s^2]
-  /// Lowest guide height [m]; at it the guide's rate is 0 (the feet pressed onto the deck).
-  double floor_m = -std::numeric_limits<double>::infinity();
-};
 
 struct ApproachGuide {
   std::array<double, mpc::kHorizon> feet_height_m{};  ///< at t0 + (k + 1) kStepS
   std::array<double, mpc::kHorizon> rate_mps{};       ///< d/dt of feet_height_m
 };
 
-/// The guide from the feet's present height h0 and rate v0 above the deck. With
-/// in_flare the guide is at v_fa from the start; otherwise it changes to v_fa once it is
-/// below the flare height.
+/// The guide from the feet's present height h0 and rate v0 above the deck, with the
+/// profile's v_la, v_fa, flare height and guide acceleration. With in_flare the guide is at
+/// v_fa from the start; otherwise it changes to v_fa once it is below the flare height.
+/// floor_m is its lowest height; at it the guide's rate is 0 (the feet pressed onto the
+/// deck).
 ApproachGuide approach_guide(double h0_m, double v0_mps, bool in_flare,
-                             const ApproachGuideParams& p);
+                             const mission::LandingProfile& profile,
+                             double floor_m = -std::numeric_limits<double>::infinity());
 
 }  // namespace deckland::planner

@@ -33,6 +33,7 @@
 
 #include <array>
 
+#include "deckland/mission/landing_profile.hpp"
 #include "deckland/mission/state.hpp"
 #include "deckland/mpc/landing_mpc.hpp"
 #include "deckland/mpc/weights.hpp"
@@ -53,13 +54,11 @@ struct PhaseWeights {
   static mpc::WeightSet follow_default();
 };
 
+/// The planner's own parameters; h_a, h_t, v_la, v_fa, the flare height, the guide
+/// acceleration and the alignment time are the landing profile's (mission/landing_profile.hpp).
 struct PlannerParams {
-  double approach_altitude_m = 15.0;           ///< h_a, Table 3 [m]
-  double tracking_altitude_m = 7.0;            ///< h_t above the deck, Table 3 [m]
-  double landing_approach_velocity_mps = 1.0;  ///< v_la, Table 3 [m/s]
-  double flare_approach_velocity_mps = 0.5;    ///< v_fa, Table 3 [m/s]
-  double navigation_rate_hz = 10.0;            ///< §5.3 [Hz]
-  double follow_rate_hz = 50.0;                ///< FOLLOW and LANDING, §5.3 [Hz]
+  double navigation_rate_hz = 10.0;  ///< §5.3 [Hz]
+  double follow_rate_hz = 50.0;      ///< FOLLOW and LANDING, §5.3 [Hz]
   /// Speed at which the Approach reference point moves toward the USV; 6 m/s keeps
   /// the plan inside the 8 m/s bound of Table 4 with margin for the boat's own speed.
   double approach_speed_mps = 6.0;
@@ -69,9 +68,6 @@ struct PlannerParams {
   /// must be pressed onto a deck that may be rising or falling until touchdown is
   /// detected. Design choice: 0.3 m keeps the press short of a slam.
   double flare_floor_m = 0.3;
-  /// Height of the feet above the deck where the guide speed changes from v_la to v_fa;
-  /// the same value as the mission's flare height [m] (the world copies it from there).
-  double flare_height_m = 1.0;
   /// Landing-gear height (CoG above the feet plane), from uav::UavParams [m].
   double landing_gear_height_m = 0.15;
   /// Pad half-extents and a margin for the over-pad test of the minimum-altitude
@@ -85,18 +81,6 @@ struct PlannerParams {
   /// is inside the horizon (mpc/tilt_alignment.hpp); false: the paper's reference (pad
   /// position with the deck's attitude).
   bool tilt_consistent_reference = true;
-  /// How long before the guide's touchdown the attitude reference turns to the deck's
-  /// tilt [s]. Design choice, measured on the recorded deck (README "Tilt-consistent
-  /// touchdown reference"): 0.5 s keeps the attitude error near 1 deg with a drift of a
-  /// few cm; 0.2 s doubles the attitude error, 0.8 s the position error.
-  double alignment_time_s = 0.5;
-  /// Largest change of the guide's vertical speed [m/s^2]: the guide starts at the UAV's
-  /// vertical speed relative to the deck and turns to -v_la (then -v_fa) at this rate.
-  /// Design choice: 2 m/s^2 (0.2 g) reaches v_la in 0.5 s. Measured on drift-moderate (100
-  /// runs): the step guide gave 0.15 aborted landings per run, 1 m/s^2 0.02 (landing median
-  /// 8.01 s), 2 m/s^2 0.01 (7.94 s), the other metrics equal within their noise.
-  double guide_accel_mps2 = 2.0;
-
   /// @throws std::invalid_argument naming the first invalid field.
   void validate() const;
 };
@@ -124,11 +108,22 @@ struct PlanOutput {
   bool over_pad = false;
 };
 
+/// Vertical height of point p above the plane through the pad with the pad's normal [m]
+/// (for a deck tilted beyond ~78 deg, simply the height above the pad centre).
+double height_above_plane(const Eigen::Vector3d& p, const math::EulerState& pad);
+
+/// Height of the feet (landing_gear_height_m below the CoG) above the deck plane below the
+/// UAV (vertical distance) [m].
+inline double feet_height_above_deck(const math::EulerState& uav, const math::EulerState& pad,
+                                     double landing_gear_height_m) {
+  return height_above_plane(uav.p_w, pad) - landing_gear_height_m;
+}
+
 class TrajectoryGenerator {
  public:
   /// @throws std::invalid_argument for invalid parameters.
-  TrajectoryGenerator(const PlannerParams& params, const mpc::MpcParams& mpc_params,
-                      const uav::UavParams& uav);
+  TrajectoryGenerator(const PlannerParams& params, const mission::LandingProfile& profile,
+                      const mpc::MpcParams& mpc_params, const uav::UavParams& uav);
 
   /// Plans if a plan is due for this state's rate; never throws.
   const PlanOutput& update(const UavPlanState& uav, mission::State state,
@@ -152,11 +147,13 @@ class TrajectoryGenerator {
 
   void reset();
   const PlannerParams& params() const { return params_; }
+  const mission::LandingProfile& profile() const { return profile_; }
   const mpc::LandingMpc& mpc() const { return mpc_; }
   const PlanOutput& last() const { return out_; }
 
  private:
   PlannerParams params_;
+  mission::LandingProfile profile_;
   mpc::LandingMpc mpc_;
   mpc::WeightSet flare_weights_;  ///< flare weights after the faa switch
   double gravity_mps2_;           ///< the linearisation's g (tilt alignment)

@@ -25,9 +25,11 @@
 #include "deckland/control/flight_controller.hpp"
 #include "deckland/estimation/usv_estimator.hpp"
 #include "deckland/mission/feasibility.hpp"
+#include "deckland/mission/landing_profile.hpp"
 #include "deckland/mission/mission_params.hpp"
 #include "deckland/mission/touchdown_detector.hpp"
 #include "deckland/mpc/mpc_params.hpp"
+#include "deckland/onboard/pilot.hpp"
 #include "deckland/planner/trajectory_generator.hpp"
 #include "deckland/sea/wave_field.hpp"
 #include "deckland/sensing/apriltag.hpp"
@@ -44,9 +46,9 @@
 
 namespace deckland::sim {
 
-/// The trajectory-generation method under test. The world selects the planner in one
-/// place (world.cpp, planner_params); MPC-NE runs through sim::MpcNePilot
-/// (sim/mpc_ne_pilot.hpp, which documents how it maps onto the mission states).
+/// The trajectory-generation method under test: the on-board pilot the world flies
+/// (sim::make_pilot, pilot_setup.hpp, is the one place it is chosen). MPC-NE runs as
+/// onboard::NePilot (onboard/ne_pilot.hpp documents how it maps onto the mission states).
 enum class Method : std::uint8_t {
   kMpcFaa,    ///< the paper's MPC with flare attitude alignment (§4.1, eq. 25)
   kMpcNoFaa,  ///< the same MPC with the FAA terms removed (Fig. 8 ablation)
@@ -57,7 +59,7 @@ std::string_view to_string(Method m);
 
 /// Parameters of the MPC-NE baseline (Method::kMpcNe). The world overwrites the fields it
 /// shares with our method so that the two differ in the method only: planner.tracking_altitude_m
-/// (mission h_t), planner.follow_rate_hz (planner follow rate), planner.landing_gear_height_m
+/// (landing h_t), planner.follow_rate_hz (planner follow rate), planner.landing_gear_height_m
 /// (uav) and planner.touchdown_press_m (planner flare_floor_m). Everything else keeps the
 /// baseline/ defaults (the published FFT and KF values, documented there).
 struct MpcNeParams {
@@ -114,32 +116,8 @@ struct BoatMission {
   usv::AutopilotParams autopilot{};
 };
 
-/// The MPC's initial state. Re-planning every cycle from the measured state closes a
-/// loop through the tracker: a new plan starts at the measured attitude rates, its jerk
-/// and heading rate feed those rates forward to the SE(3) controller with unit gain, and
-/// the attitude oscillates (measured in this world: +-35 deg of roll in the approach,
-/// +-40 deg in the descent). The MRS system the paper flies on avoids it by a tracker
-/// that keeps its own continuous reference state. Here the solve starts from the
-/// reference: the previous plan at the current time, continuous by construction, with
-/// the SE(3) controller closing the loop around it, and it is reset to the UAV odometry
-/// whenever the UAV is further from the reference than the thresholds (or no current
-/// plan exists).
-struct PlanInit {
-  enum class Mode : std::uint8_t {
-    kMeasured,           ///< all 12 states from the UAV odometry
-    kReferenceAttitude,  ///< position, velocity, yaw measured; roll, pitch, rates from the plan
-    kReference,          ///< all from the plan, reset to the odometry beyond the thresholds
-  };
-  Mode mode = Mode::kReference;
-  /// Reset thresholds [m], [m/s]: a few times the SE(3) tracking error of a landing
-  /// (centimetres to a decimetre), well below the pad's half-width.
-  double reset_position_m = 0.5;
-  double reset_velocity_mps = 0.5;
-  /// ... and beyond this rotation between the reference and the measured attitude [rad]
-  /// (a UAV that cannot follow the planned attitude, e.g. a large heading change).
-  double reset_attitude_rad = 0.2;
-};
-std::string_view to_string(PlanInit::Mode m);
+/// Where each MPC solve starts (onboard/pilot.hpp).
+using PlanInit = onboard::PlanInit;
 
 /// Where and how the UAV starts.
 struct UavStart {
@@ -219,9 +197,10 @@ struct Scenario {
   /// arrives ("the USV link is up" long before the approach). 0 disables.
   double usv_history_s = 60.0;
 
-  /// The state machine's defaults, except the flare's measurement timeout (see
-  /// paper_mission_params()).
-  mission::MissionParams mission = paper_mission_params();
+  /// Table 3's h_a, h_t, v_la, v_fa and the flare height, with the guide acceleration and
+  /// the alignment time: one profile for the state machine and the planner (`landing:`).
+  mission::LandingProfile landing{};
+  mission::MissionParams mission{};      ///< the state machine's guards and fallbacks
   mission::TouchdownParams touchdown{};  ///< mass/gravity/gear taken from `uav` by the world
   mission::FeasibilityLimits feasibility{};
 
@@ -272,15 +251,6 @@ struct Scenario {
   estimation::UsvEstimatorParams run_estimator_params() const;
   /// Feed the range finder's deck returns to the USV estimator (sensing::DeckRangeMeasurement).
   bool estimator_uses_range_finder = true;
-  /// mission::MissionParams with flare_measurement_timeout_s = 2.5 s. The flare starts at
-  /// 1 m above the deck (flare_height_m), where neither visual sensor can see the pad any
-  /// more: the 1 m AprilTag fills the 42 deg vertical field of view of the D435 below
-  /// 0.5 / tan(21 deg) = 1.3 m from the camera, and UVDAR's minimum range is 1 m
-  /// (sensing/ defaults). The flare takes ~1.7 s at v_fa = 0.5 m/s plus the deck's heave,
-  /// so the 1 s default always declared the pad lost before touchdown (measured: every
-  /// flare of a calm-sea run aborted). 2.5 s covers the flare; the predictor's 2 s
-  /// horizon bridges it.
-  static mission::MissionParams paper_mission_params();
   /// FlightControllerParams::from_uav(T650) with the attitude gain kq = 10 1/s (MRS "soft"
   /// 5, DESIGN.md §9). The MPC plans the attitude itself (the FAA flare matches the deck's
   /// roll and pitch, §4.1) and re-plans at 50 Hz; kq = 5 is a 0.2 s attitude time constant,

@@ -91,7 +91,7 @@ TEST(ScenarioLoader, ReadsValuesConvertsDegreesAndKeepsDefaults) {
                                    "      start: {heading_deg: -45}}\n"
                                    "uav: {start: {bearing_deg: 180}}\n"
                                    "mpc: {bounds: {max_tilt_deg: 30}}\n"
-                                   "mission: {approach_altitude_m: 12}\n");
+                                   "landing: {approach_altitude_m: 12}\n");
   const LoadedScenario l = load_scenario_file(p);
   const sim::Scenario& s = l.scenario;
   const sim::Scenario d{};
@@ -107,9 +107,8 @@ TEST(ScenarioLoader, ReadsValuesConvertsDegreesAndKeepsDefaults) {
   EXPECT_NEAR(s.boat.start_heading_rad, -std::numbers::pi / 4, 1e-15);
   EXPECT_NEAR(s.uav_start.bearing_rad, std::numbers::pi, 1e-15);
   EXPECT_NEAR(s.mpc.bounds.max_tilt_rad, std::numbers::pi / 6, 1e-15);
-  // h_a is one Table 3 setting for the state machine and the planner.
-  EXPECT_DOUBLE_EQ(s.mission.approach_altitude_m, 12.0);
-  EXPECT_DOUBLE_EQ(s.planner.approach_altitude_m, 12.0);
+  // h_a is one Table 3 setting for the state machine and the planner (the profile).
+  EXPECT_DOUBLE_EQ(s.landing.approach_altitude_m, 12.0);
   // Untouched keys keep the struct defaults.
   EXPECT_DOUBLE_EQ(s.waves.scale, d.waves.scale);
   EXPECT_DOUBLE_EQ(s.usv_gnss.rate_hz, d.usv_gnss.rate_hz);

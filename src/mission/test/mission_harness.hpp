@@ -50,9 +50,18 @@ inline MissionInput follow_input(double t, double dxy = 0.0, double h = 7.0, dou
 using InputFn = std::function<MissionInput(double t)>;
 
 /// Steps a machine at kDt with integer-indexed times (no drift).
+/// The landing profile of these tests: Table 3's, with the flare at 1 m (the heights the
+/// tests fly are built around it).
+inline LandingProfile test_profile() {
+  LandingProfile p;
+  p.flare_height_m = 1.0;
+  return p;
+}
+
 struct Harness {
   MissionParams params{};
-  MissionStateMachine sm{params};
+  LandingProfile profile = test_profile();
+  MissionStateMachine sm{params, profile};
   long k = 0;
   double t() const { return static_cast<double>(k) * kDt; }
 

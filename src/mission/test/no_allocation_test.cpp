@@ -34,7 +34,7 @@ namespace deckland::mission {
 namespace {
 
 TEST(NoAllocation, UpdatesAndFeasibility) {
-  MissionStateMachine sm;
+  MissionStateMachine sm(MissionParams{}, LandingProfile{});
   TouchdownDetector det;
   std::array<PadPredictionSample, 20> pred{};
   for (std::size_t k = 0; k < pred.size(); ++k) {

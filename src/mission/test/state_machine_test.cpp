@@ -14,9 +14,25 @@ namespace {
 
 TEST(MissionParams, DefaultsAreValidAndMatchTable3) {
   const MissionParams p;
-  EXPECT_NO_THROW(p.validate());
-  EXPECT_DOUBLE_EQ(p.approach_altitude_m, 15.0);  // h_a, Table 3
-  EXPECT_DOUBLE_EQ(p.tracking_altitude_m, 7.0);   // h_t, Table 3
+  const LandingProfile profile;
+  EXPECT_NO_THROW(p.validate(profile));
+  EXPECT_DOUBLE_EQ(profile.approach_altitude_m, 15.0);           // h_a, Table 3
+  EXPECT_DOUBLE_EQ(profile.tracking_altitude_m, 7.0);            // h_t, Table 3
+  EXPECT_DOUBLE_EQ(profile.landing_approach_velocity_mps, 1.0);  // v_la, Table 3
+  EXPECT_DOUBLE_EQ(profile.flare_approach_velocity_mps, 0.5);    // v_fa, Table 3
+}
+
+TEST(LandingProfile, EveryFieldHasOneRange) {
+  for (const LandingProfileField& f : kLandingProfileFields) {
+    LandingProfile p;
+    EXPECT_GE(p.*f.member, f.lo) << f.key;  // the default is inside its range
+    EXPECT_LE(p.*f.member, f.hi) << f.key;
+    for (const double bad : {f.lo - 1e-3 * (f.hi - f.lo), f.hi * 1.01, kNaN}) {
+      p.*f.member = bad;
+      EXPECT_THROW(p.validate(), std::invalid_argument) << f.key << " = " << bad;
+      EXPECT_THROW(MissionStateMachine(MissionParams{}, p), std::invalid_argument) << f.key;
+    }
+  }
 }
 
 TEST(MissionParams, RejectsBadValues) {
@@ -29,9 +45,9 @@ TEST(MissionParams, RejectsBadValues) {
       [](MissionParams& p) { p.landing_radius_m = 1.5; },  // > stable radius
       [](MissionParams& p) { p.landing_exit_radius_m = 0.4; },
       [](MissionParams& p) { p.covariance_trace_exit_m2 = 0.05; },
-      [](MissionParams& p) { p.flare_exit_height_m = 0.9; },
-      [](MissionParams& p) { p.tracking_altitude_m = 1.5; },  // below the flare exit
-      [](MissionParams& p) { p.approach_altitude_m = 4.0; },  // below min alt + margin
+      [](MissionParams& p) { p.flare_exit_height_m = 0.7; },  // below the flare height
+      [](MissionParams& p) { p.flare_exit_height_m = 8.0; },  // above h_t
+      [](MissionParams& p) { p.min_altitude_m = 14.0; },      // h_a below min alt + margin
       [](MissionParams& p) { p.min_altitude_m = kNaN; },
       [](MissionParams& p) { p.max_aborted_landings = -1; },
       [](MissionParams& p) { p.mission_timeout_s = 0.0; },
@@ -41,7 +57,7 @@ TEST(MissionParams, RejectsBadValues) {
   for (std::size_t i = 0; i < bad.size(); ++i) {
     MissionParams p;
     bad[i](p);
-    EXPECT_THROW(MissionStateMachine{p}, std::invalid_argument) << "case " << i;
+    EXPECT_THROW(MissionStateMachine(p, LandingProfile{}), std::invalid_argument) << "case " << i;
   }
 }
 

@@ -9,13 +9,20 @@ namespace {
 
 constexpr double kDt = mpc::kStepS;
 
+/// Table 3's v_la 1 m/s and v_fa 0.5 m/s, the 2 m/s^2 guide, and the flare at 1 m.
+mission::LandingProfile profile_1m() {
+  mission::LandingProfile p;
+  p.flare_height_m = 1.0;
+  return p;
+}
+
 TEST(ApproachGuide, StartsAtTheUavsSpeedAndReachesVlaAtTheSetAcceleration) {
-  ApproachGuideParams p;  // v_la 1, v_fa 0.5, flare at 1 m, 2 m/s^2
+  const mission::LandingProfile p = profile_1m();
   const ApproachGuide g = approach_guide(6.0, 0.0, false, p);
   double v_prev = 0.0, h_prev = 6.0;
   for (int k = 0; k < mpc::kHorizon; ++k) {
     const double v = g.rate_mps[static_cast<std::size_t>(k)];
-    EXPECT_LE(std::abs(v - v_prev), p.accel_mps2 * kDt + 1e-12) << "stage " << k;
+    EXPECT_LE(std::abs(v - v_prev), p.guide_accel_mps2 * kDt + 1e-12) << "stage " << k;
     // Height and rate agree (trapezoidal integration of the rate).
     EXPECT_NEAR(g.feet_height_m[static_cast<std::size_t>(k)], h_prev + 0.5 * (v_prev + v) * kDt,
                 1e-12);
@@ -30,9 +37,9 @@ TEST(ApproachGuide, StartsAtTheUavsSpeedAndReachesVlaAtTheSetAcceleration) {
 }
 
 TEST(ApproachGuide, SlowsToVfaBelowTheFlareHeightAndStopsAtTheFloor) {
-  ApproachGuideParams p;
-  p.floor_m = -0.3;
-  const ApproachGuide g = approach_guide(1.2, -1.0, false, p);
+  const mission::LandingProfile p = profile_1m();
+  const double floor_m = -0.3;
+  const ApproachGuide g = approach_guide(1.2, -1.0, false, p, floor_m);
   // Above 1 m at v_la, then decelerating to v_fa at 2 m/s^2 (0.25 s), then v_fa.
   EXPECT_NEAR(g.rate_mps[0], -1.0, 1e-12);
   EXPECT_NEAR(g.rate_mps[1], -1.0, 1e-12);
@@ -40,18 +47,18 @@ TEST(ApproachGuide, SlowsToVfaBelowTheFlareHeightAndStopsAtTheFloor) {
   EXPECT_NEAR(g.rate_mps[6], -0.5, 1e-12);
   // From 0.3 m at v_fa the guide reaches the floor (0.3 m below the deck) after 1.2 s
   // and stays there with rate 0.
-  const ApproachGuide low = approach_guide(0.3, -0.5, true, p);
+  const ApproachGuide low = approach_guide(0.3, -0.5, true, p, floor_m);
   for (int k = 0; k < mpc::kHorizon; ++k) {
-    EXPECT_GE(low.feet_height_m[static_cast<std::size_t>(k)], p.floor_m);
+    EXPECT_GE(low.feet_height_m[static_cast<std::size_t>(k)], floor_m);
   }
   EXPECT_NEAR(low.feet_height_m[5], 0.0, 1e-12);
   EXPECT_DOUBLE_EQ(low.feet_height_m[19], -0.3);
   EXPECT_DOUBLE_EQ(low.rate_mps[19], 0.0);
   // In Flare the guide is at v_fa from the start, whatever the height.
-  const ApproachGuide f = approach_guide(3.0, -0.5, true, p);
+  const ApproachGuide f = approach_guide(3.0, -0.5, true, p, floor_m);
   EXPECT_NEAR(f.rate_mps[10], -0.5, 1e-12);
   // A UAV descending faster than the guide is slowed at the same bound.
-  const ApproachGuide fast = approach_guide(5.0, -2.0, false, p);
+  const ApproachGuide fast = approach_guide(5.0, -2.0, false, p, floor_m);
   EXPECT_NEAR(fast.rate_mps[0], -1.8, 1e-12);
   EXPECT_NEAR(fast.rate_mps[4], -1.0, 1e-12);
 }

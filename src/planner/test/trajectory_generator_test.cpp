@@ -35,7 +35,8 @@ DeckPrediction wavy_deck(double t0) {
 class PlannerTest : public ::testing::Test {
  protected:
   PlannerParams params_{};
-  TrajectoryGenerator gen_{params_, mpc::MpcParams{}, uav::UavParams{}};
+  mission::LandingProfile profile_{};
+  TrajectoryGenerator gen_{params_, profile_, mpc::MpcParams{}, uav::UavParams{}};
 
   /// The parameters of the paper's reference (§4.3), without the tilt-consistent alignment.
   PlannerParams paper_params() const {
@@ -48,7 +49,7 @@ class PlannerTest : public ::testing::Test {
     UavPlanState uav;
     uav.t_s = t;
     uav.x.p_w = deck.at(t).p_w + Eigen::Vector3d(0, 0, height);
-    uav.x.v_w = deck.at(t).v_w - Eigen::Vector3d(0, 0, params_.flare_approach_velocity_mps);
+    uav.x.v_w = deck.at(t).v_w - Eigen::Vector3d(0, 0, profile_.flare_approach_velocity_mps);
     return uav;
   }
 };
@@ -60,7 +61,7 @@ TEST_F(PlannerTest, DescentReferenceKeepsTheRelativeVerticalVelocity) {
   uav.t_s = t;
   uav.x.p_w = deck.at(t).p_w + Eigen::Vector3d(0.2, 0.1, 3.4);
   // Already descending at v_la relative to the deck (the guide starts at the UAV's speed).
-  uav.x.v_w = deck.at(t).v_w - Eigen::Vector3d(0, 0, params_.landing_approach_velocity_mps);
+  uav.x.v_w = deck.at(t).v_w - Eigen::Vector3d(0, 0, profile_.landing_approach_velocity_mps);
   std::array<math::Vector12, mpc::kHorizon> ref{};
   ASSERT_TRUE(gen_.build_reference(uav, State::kDescent, deck, ref));
   const double h0 = gen_.feet_height_above_deck(uav.x, deck.at(t));
@@ -68,10 +69,10 @@ TEST_F(PlannerTest, DescentReferenceKeepsTheRelativeVerticalVelocity) {
     const double tk = (i + 1) * mpc::kStepS;
     const math::EulerState pad = deck.at(t + tk);
     const auto& r = ref[static_cast<std::size_t>(i)];
-    // v_la down to the flare height (1 m), then v_fa: h0 = 3.25 m reaches it after 2.25 s,
+    // v_la down to the flare height (0.8 m), then v_fa: h0 = 3.25 m reaches it after 2.45 s,
     // beyond this horizon, so the whole horizon runs at v_la.
     EXPECT_NEAR(r(idx::kZ) - pad.p_w.z() - params_.landing_gear_height_m, h0 - 1.0 * tk, 1e-9);
-    EXPECT_NEAR(r(idx::kVz) - pad.v_w.z(), -params_.landing_approach_velocity_mps, 1e-12);
+    EXPECT_NEAR(r(idx::kVz) - pad.v_w.z(), -profile_.landing_approach_velocity_mps, 1e-12);
     EXPECT_NEAR(r(idx::kX), pad.p_w.x(), 1e-12);
     EXPECT_NEAR(r(idx::kVx), 1.5, 1e-12);
     EXPECT_NEAR(r(idx::kYaw), 0.3, 1e-12);
@@ -84,11 +85,11 @@ TEST_F(PlannerTest, DescentGuideSlowsToTheFlareSpeedBelowTheFlareHeight) {
   UavPlanState uav;
   uav.t_s = t;
   uav.x.p_w = deck.at(t).p_w + Eigen::Vector3d(0, 0, 1.65);  // feet 1.5 m above the deck
-  uav.x.v_w = deck.at(t).v_w - Eigen::Vector3d(0, 0, params_.landing_approach_velocity_mps);
+  uav.x.v_w = deck.at(t).v_w - Eigen::Vector3d(0, 0, profile_.landing_approach_velocity_mps);
   std::array<math::Vector12, mpc::kHorizon> ref{};
   ASSERT_TRUE(gen_.build_reference(uav, State::kDescent, deck, ref));
   double h_prev = gen_.feet_height_above_deck(uav.x, deck.at(t));
-  double v_prev = -params_.landing_approach_velocity_mps;
+  double v_prev = -profile_.landing_approach_velocity_mps;
   bool slowed = false;
   for (int i = 0; i < mpc::kHorizon; ++i) {
     const math::EulerState pad = deck.at(t + (i + 1) * mpc::kStepS);
@@ -96,12 +97,12 @@ TEST_F(PlannerTest, DescentGuideSlowsToTheFlareSpeedBelowTheFlareHeight) {
     const double h = r(idx::kZ) - pad.p_w.z() - params_.landing_gear_height_m;
     const double v = r(idx::kVz) - pad.v_w.z();  // the guide's rate relative to the deck
     // At v_la above the flare height; below it toward v_fa at no more than guide_accel.
-    if (h_prev > params_.flare_height_m + 1e-9) {
-      EXPECT_NEAR(v, -params_.landing_approach_velocity_mps, 1e-9) << i;
+    if (h_prev > profile_.flare_height_m + 1e-9) {
+      EXPECT_NEAR(v, -profile_.landing_approach_velocity_mps, 1e-9) << i;
     } else {
       EXPECT_GE(v, v_prev - 1e-9) << i;
-      EXPECT_LE(v - v_prev, params_.guide_accel_mps2 * mpc::kStepS + 1e-9) << i;
-      slowed = slowed || std::abs(v + params_.flare_approach_velocity_mps) < 1e-9;
+      EXPECT_LE(v - v_prev, profile_.guide_accel_mps2 * mpc::kStepS + 1e-9) << i;
+      slowed = slowed || std::abs(v + profile_.flare_approach_velocity_mps) < 1e-9;
     }
     EXPECT_NEAR(h, h_prev + 0.5 * (v_prev + v) * mpc::kStepS, 1e-6) << i;
     h_prev = h;
@@ -111,7 +112,7 @@ TEST_F(PlannerTest, DescentGuideSlowsToTheFlareSpeedBelowTheFlareHeight) {
 }
 
 TEST_F(PlannerTest, FlareReferenceIsTheFullPadStateAlongItsNormal) {
-  const TrajectoryGenerator gen(paper_params(), mpc::MpcParams{}, uav::UavParams{});
+  const TrajectoryGenerator gen(paper_params(), profile_, mpc::MpcParams{}, uav::UavParams{});
   const double t = 7.3;
   const DeckPrediction deck = wavy_deck(t);
   const UavPlanState uav = flaring_uav(deck, t, 0.6);
@@ -130,13 +131,13 @@ TEST_F(PlannerTest, FlareReferenceIsTheFullPadStateAlongItsNormal) {
     EXPECT_NEAR(off.cross(n).norm(), 0.0, 1e-9);
     const double along = off.dot(n) - params_.landing_gear_height_m;
     EXPECT_NEAR(along,
-                std::max(h0 - params_.flare_approach_velocity_mps * tk, -params_.flare_floor_m),
+                std::max(h0 - profile_.flare_approach_velocity_mps * tk, -params_.flare_floor_m),
                 1e-9);
   }
 }
 
 TEST_F(PlannerTest, AlignedFlareReferenceMeetsThePadAtTheGuidesTouchdown) {
-  const TrajectoryGenerator gen_paper(paper_params(), mpc::MpcParams{}, uav::UavParams{});
+  const TrajectoryGenerator gen_paper(paper_params(), profile_, mpc::MpcParams{}, uav::UavParams{});
   const double t = 7.3;
   const DeckPrediction deck = wavy_deck(t);
   const UavPlanState uav = flaring_uav(deck, t, 0.62);  // feet 0.47 m up: 0.94 s to go
@@ -145,7 +146,7 @@ TEST_F(PlannerTest, AlignedFlareReferenceMeetsThePadAtTheGuidesTouchdown) {
   ASSERT_TRUE(gen_paper.build_reference(uav, State::kFlare, deck, pad));
   const double h0 = gen_.feet_height_above_deck(uav.x, deck.at(t));
   const int k_td =
-      static_cast<int>(std::ceil(h0 / params_.flare_approach_velocity_mps / mpc::kStepS)) - 1;
+      static_cast<int>(std::ceil(h0 / profile_.flare_approach_velocity_mps / mpc::kStepS)) - 1;
   ASSERT_GT(k_td, 5);
   ASSERT_LT(k_td, mpc::kHorizon);
   for (int i = 0; i < mpc::kHorizon; ++i) {
@@ -164,7 +165,7 @@ TEST_F(PlannerTest, AlignedFlareReferenceMeetsThePadAtTheGuidesTouchdown) {
 TEST_F(PlannerTest, FaaSwitchOnlyChangesTheFlareWeights) {
   PlannerParams no_faa = params_;
   no_faa.faa = false;
-  TrajectoryGenerator gen2(no_faa, mpc::MpcParams{}, uav::UavParams{});
+  TrajectoryGenerator gen2(no_faa, profile_, mpc::MpcParams{}, uav::UavParams{});
   EXPECT_TRUE(gen_.weights_for(State::kFlare).has_faa());
   EXPECT_FALSE(gen2.weights_for(State::kFlare).has_faa());
   EXPECT_EQ(gen2.weights_for(State::kFlare).at(0.0), gen_.weights_for(State::kFlare).at(10.0));
@@ -257,7 +258,7 @@ TEST_F(PlannerTest, PerfectTrackingFollowsThenDescendsOntoTheMovingPad) {
   }
   const double h_end = gen_.feet_height_above_deck(uav.x, wavy_deck(uav.t_s).pad[0]);
   const double closing = (h_start - h_end) / (uav.t_s - t_start);
-  EXPECT_NEAR(closing, params_.landing_approach_velocity_mps, 0.35);
+  EXPECT_NEAR(closing, profile_.landing_approach_velocity_mps, 0.35);
 }
 
 }  // namespace

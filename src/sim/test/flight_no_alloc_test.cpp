@@ -77,7 +77,7 @@ TEST(FlightNoAlloc, ClosedLoopStepAllocatesNothing) {
   EXPECT_TRUE(std::isfinite(sink));
 }
 
-// The whole world with the MPC-NE pilot (sim/mpc_ne_pilot.hpp): from t = 0 through the wave
+// The whole world with the MPC-NE pilot (onboard/ne_pilot.hpp): from t = 0 through the wave
 // identification, the descent and the touchdown, every World::step after construction.
 TEST(FlightNoAlloc, MpcNeWorldStepAllocatesNothing) {
   Scenario s;

@@ -1,4 +1,4 @@
-// The MPC-NE baseline in the closed-loop world (sim/mpc_ne_pilot.hpp, issue 5): a complete
+// The MPC-NE baseline in the closed-loop world (onboard/ne_pilot.hpp, issue 5): a complete
 // landing in a calm sea, its state sequence and the identification wait, and what its
 // estimator sees (the AprilTag only).
 #include <gtest/gtest.h>

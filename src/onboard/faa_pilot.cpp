@@ -1,0 +1,173 @@
+/// @file
+/// MPC-FAA on board (faa_pilot.hpp).
+#include "deckland/onboard/faa_pilot.hpp"
+
+#include <Eigen/Geometry>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include "deckland/math/rotation.hpp"
+#include "deckland/mpc/landing_mpc.hpp"
+
+namespace deckland::onboard {
+
+FaaPilot::FaaPilot(const FaaPilotParams& params)
+    : Pilot(params.pilot),
+      est_(params.estimator),
+      planner_(params.pilot.planner, params.pilot.landing, params.pilot.mpc, params.pilot.uav),
+      use_range_finder_(params.use_range_finder) {}
+
+AddStatus FaaPilot::counted(estimation::AddResult r) {
+  if (r == estimation::AddResult::kQueued) return AddStatus::kAccepted;
+  ++own_counters().estimator_add_rejected;
+  return AddStatus::kRejected;
+}
+
+AddStatus FaaPilot::on_add(const sensing::UsvGnssMeasurement& m) {
+  note_link(m.t_arrival);
+  return counted(est_.add(m));
+}
+
+AddStatus FaaPilot::on_add(const sensing::UsvImuMeasurement& m) {
+  note_link(m.t_arrival);
+  return counted(est_.add(m));
+}
+
+// A visual measurement the estimator queued is the newest visual contact.
+AddStatus FaaPilot::on_add(const sensing::AprilTagMeasurement& m) {
+  const AddStatus s = counted(est_.add(m));
+  if (s == AddStatus::kAccepted) {
+    note_visual(m.t_arrival);
+    ++own_counters().apriltag_valid;
+  }
+  return s;
+}
+
+AddStatus FaaPilot::on_add(const sensing::UvdarMeasurement& m) {
+  const AddStatus s = counted(est_.add(m));
+  if (s == AddStatus::kAccepted) {
+    note_visual(m.t_arrival);
+    ++own_counters().uvdar_valid;
+  }
+  return s;
+}
+
+void FaaPilot::on_feed(double t_s) {
+  if (use_range_finder_ && range().valid && range().t_s > t_last_range_fed_) {
+    t_last_range_fed_ = range().t_s;
+    feed_deck_range();
+  }
+  est_.advance_to(t_s);
+}
+
+void FaaPilot::feed_deck_range() {
+  const planner::DeckPrediction& deck = deck_prediction();
+  if (!have_odometry() || !deck.valid) return;
+  const sensing::UavOdometry& odom = odometry();
+  const PilotParams& p = params();
+  const Eigen::Vector3d p_c = odom.p_w_c + odom.R_w_c * p.range_finder_position_c;
+  const Eigen::Vector3d hit = p_c + odom.R_w_c * Eigen::Vector3d(0.0, 0.0, -range().distance_m);
+  const math::EulerState pad = deck.at(range().t_s);
+  const Eigen::Vector3d r_p = math::rotation_from_euler(pad.euler).transpose() * (hit - pad.p_w);
+  constexpr double kMargin = 0.2;
+  if (!(std::abs(r_p.x()) <= p.planner.pad_half_length_m - kMargin &&
+        std::abs(r_p.y()) <= p.planner.pad_half_width_m - kMargin)) {
+    return;
+  }
+  sensing::DeckRangeMeasurement m;
+  m.t_meas = range().t_s;
+  m.t_arrival = range().t_s;
+  m.valid = true;
+  m.p_w_hit = hit;
+  // Range noise plus 2 cm for the beam's footprint on a deck that is not a perfect plane.
+  m.var_z_m2 = p.range_finder_noise_std_m * p.range_finder_noise_std_m + 0.02 * 0.02;
+  counted(est_.add(m));
+}
+
+void FaaPilot::on_predict(double t_s, planner::DeckPrediction& out) {
+  out.valid = false;
+  if (!predictor_.predict(est_, t_s, pad_pred_) || !pad_pred_.valid) return;
+  out.t0_s = pad_pred_.t0;
+  out.pad[0] = pad_pred_.now;
+  out.position_cov_trace_m2[0] = pad_pred_.now_cov.topLeftCorner<3, 3>().trace();
+  for (int i = 0; i < estimation::kPredictionSteps; ++i) {
+    const auto u = static_cast<std::size_t>(i);
+    out.pad[u + 1] = pad_pred_.samples[u];
+    out.position_cov_trace_m2[u + 1] = pad_pred_.cov[u].topLeftCorner<3, 3>().trace();
+  }
+  out.valid = true;
+}
+
+void FaaPilot::complete_mission_input(double t_s, mission::MissionInput& in) const {
+  if (!deck_prediction().valid) return;
+  in.pad_position_cov_trace_m2 = cov_trace_at(t_s);
+  in.prediction_feasible = prediction_feasible();
+}
+
+Pilot::PlanStep FaaPilot::on_plan(const planner::UavPlanState& x, mission::State state) {
+  planner::UavPlanState ps = x;
+  plan_initial_state(ps.t_s, ps.x);
+  const auto t_solve = std::chrono::steady_clock::now();
+  const planner::PlanOutput& plan = planner_.update(ps, state, deck_prediction());
+  const double solve_us =
+      std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t_solve).count();
+  return PlanStep{plan.status, plan.mpc.iterations, plan.mpc.max_slack, &plan.mpc.trajectory,
+                  solve_us};
+}
+
+void FaaPilot::plan_initial_state(double tq, math::EulerState& x) {
+  const PlanInit& init = params().plan_init;
+  const mpc::Trajectory& last_plan = accepted_plan();
+  if (init.mode == PlanInit::Mode::kMeasured || !last_plan.valid()) return;
+  const auto& smp = last_plan.samples;
+  const int n = last_plan.size;
+  const double t0 = smp[0].t;
+  if (!(tq >= t0) || tq > t0 + 2.0 * mpc::kStepS || n < 2) return;
+  const int i = std::min(static_cast<int>((tq - t0) / mpc::kStepS), n - 2);
+  const auto& a = smp[static_cast<std::size_t>(i)];
+  const auto& b = smp[static_cast<std::size_t>(i + 1)];
+  const double s = std::clamp((tq - a.t) / (b.t - a.t), 0.0, 1.0);
+  math::EulerState r;
+  r.euler = (1 - s) * a.euler + s * b.euler;
+  r.euler_rate = (1 - s) * a.euler_rate + s * b.euler_rate;
+  if (init.mode == PlanInit::Mode::kReferenceAttitude) {
+    x.euler.x() = r.euler.x();
+    x.euler.y() = r.euler.y();
+    x.euler_rate = r.euler_rate;
+    return;
+  }
+  // Position and velocity as the tracker interpolates them (quintic Hermite): the host's
+  // tracker holds the same plans, and its position loop samples it at this time too.
+  const control::Reference ref = tracker().sample(tq, x.p_w, x.euler.z());
+  const Eigen::AngleAxisd att_err(math::rotation_from_euler(r.euler).transpose() *
+                                  math::rotation_from_euler(x.euler));
+  if ((ref.p_w - x.p_w).norm() > init.reset_position_m ||
+      (ref.v_w - x.v_w).norm() > init.reset_velocity_mps ||
+      std::abs(att_err.angle()) > init.reset_attitude_rad) {
+    ++own_counters().plan_resets;
+    return;
+  }
+  x.p_w = ref.p_w;
+  x.v_w = ref.v_w;
+  x.euler = r.euler;
+  x.euler_rate = r.euler_rate;
+}
+
+PlanSummary FaaPilot::plan_summary() const {
+  const planner::PlanOutput& plan = planner_.last();
+  return PlanSummary{plan.status, plan.mpc.status, plan.mpc.iterations, plan.d_to_deck_m};
+}
+
+void FaaPilot::add_estimator_counters(PilotCounters& c) const {
+  for (int i = 0; i < estimation::kNumChannels; ++i) {
+    const estimation::ChannelCounters& cc = est_.counters(static_cast<estimation::Channel>(i));
+    c.estimator_gated += static_cast<long>(cc.gated);
+    c.estimator_forced += static_cast<long>(cc.forced);
+    c.estimator_accepted += static_cast<long>(cc.accepted);
+  }
+  c.wave_identifications = est_.identifications();
+}
+
+}  // namespace deckland::onboard
