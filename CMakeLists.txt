@@ -30,6 +30,7 @@ if(DECKLAND_BUILD_BENCH)
   find_package(benchmark REQUIRED)
 endif()
 
+include(GNUInstallDirs)
 include(cmake/deckland.cmake)
 
 # One library target per module (DESIGN.md §1). Modules are listed from the
@@ -41,6 +42,8 @@ foreach(module IN LISTS DECKLAND_MODULES)
     add_subdirectory(src/${module})
   endif()
 endforeach()
+
+include(cmake/install.cmake)
 
 if(DECKLAND_BUILD_BENCH AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt)
   add_subdirectory(bench)

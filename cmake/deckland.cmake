@@ -5,16 +5,9 @@ target_compile_options(deckland_warnings INTERFACE
   -Wall -Wextra -Wpedantic -Werror -Wshadow -Wnon-virtual-dtor -Wold-style-cast
   -Wcast-align -Woverloaded-virtual -Wnull-dereference -Wdouble-promotion)
 
-# ALGLIB ships a Find-style config; wrap it in an imported target.
-if(ALGLIB_FOUND AND NOT TARGET ALGLIB::alglib)
-  add_library(ALGLIB::alglib UNKNOWN IMPORTED)
-  set_target_properties(ALGLIB::alglib PROPERTIES
-    IMPORTED_LOCATION "${ALGLIB_LIB}"
-    INTERFACE_INCLUDE_DIRECTORIES "${ALGLIB_INCLUDE_DIRS}")
-  # ALGLIB's headers are not warning-clean: include them as system headers.
-  set_target_properties(ALGLIB::alglib PROPERTIES
-    INTERFACE_SYSTEM_INCLUDE_DIRECTORIES "${ALGLIB_INCLUDE_DIRS}")
-endif()
+include(${CMAKE_CURRENT_LIST_DIR}/alglib_target.cmake)
+# Installed beside the libraries, so that deckland::* link-only dependencies resolve.
+install(TARGETS deckland_warnings EXPORT deckland-targets)
 
 # deckland_module(NAME SOURCES a.cpp b.cpp DEPS deckland::math ...)
 # Defines the library target deckland_<NAME> with the alias deckland::<NAME>.
@@ -22,10 +15,13 @@ function(deckland_module name)
   cmake_parse_arguments(M "" "" "SOURCES;DEPS;PRIVATE_DEPS" ${ARGN})
   add_library(deckland_${name} STATIC ${M_SOURCES})
   add_library(deckland::${name} ALIAS deckland_${name})
-  target_include_directories(deckland_${name} PUBLIC ${PROJECT_SOURCE_DIR}/include)
+  target_include_directories(deckland_${name} PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+                                                    $<INSTALL_INTERFACE:include>)
   target_link_libraries(deckland_${name} PUBLIC Eigen3::Eigen ${M_DEPS}
                                          PRIVATE deckland_warnings ${M_PRIVATE_DEPS})
-  set_target_properties(deckland_${name} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  set_target_properties(deckland_${name} PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME ${name})
+  # Installed and exported as deckland::<name> (deckland-config.cmake, cmake/install.cmake).
+  install(TARGETS deckland_${name} EXPORT deckland-targets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 endfunction()
 
 # deckland_test(NAME SOURCES x_test.cpp DEPS deckland::<module> ...)
