@@ -10,7 +10,7 @@ deckland_module(mpc SOURCES ${DECKLAND_MPC_SOURCES} DEPS deckland::uav deckland:
 
 deckland_test(mpc_test
   SOURCES test/condensed_model_test.cpp test/weights_test.cpp test/landing_mpc_test.cpp
-          test/tilt_alignment_test.cpp
+          test/tilt_alignment_test.cpp test/lqr_equivalence_test.cpp
   DEPS deckland::mpc)
 
 # The allocation test compiles the MPC sources itself so that Eigen's malloc guard
