@@ -18,3 +18,8 @@ file(GLOB DECKLAND_APP_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test/
 if(DECKLAND_APP_TESTS)
   deckland_test(app_test SOURCES ${DECKLAND_APP_TESTS} DEPS deckland::app)
 endif()
+if(DECKLAND_BUILD_TESTS)
+  add_test(NAME cli_errors
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test/cli_errors.sh $<TARGET_FILE:deckland>
+                   ${PROJECT_SOURCE_DIR})
+endif()

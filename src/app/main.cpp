@@ -25,8 +25,13 @@ int main(int argc, char** argv) {
 
   try {
     app.parse(argc, argv);
+  } catch (const CLI::RuntimeError& e) {
+    return e.get_exit_code();  // a command's own failure, already reported
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    if (e.get_exit_code() == 0) return app.exit(e);  // --help, --version
+    // Every command-line error exits 2, as bad files do.
+    std::fprintf(stderr, "error: %s\nRun with --help for the usage.\n", e.what());
+    return 2;
   } catch (const deckland::app::ConfigError& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
     return 2;

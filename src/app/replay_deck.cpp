@@ -69,6 +69,20 @@ DeckRecording load_deck_csv(const std::string& path) {
           fmt::format("{}:{}: t: expected rows every {} s (the MPC step), got {} after {}", path,
                       line_no, rec.dt, v[0], rec.t.back()));
     }
+    // The deck is interpolated between rows (DeckRecording::at), so its angles must be
+    // continuous: a step of more than pi in 0.1 s is a wrap or a corrupt row, not a deck.
+    if (!rec.x.empty()) {
+      static constexpr std::array<const char*, 3> kAngle{"roll", "pitch", "yaw"};
+      for (int a = 0; a < 3; ++a) {
+        const double step = x(math::idx::kRoll + a) - rec.x.back()(math::idx::kRoll + a);
+        if (std::abs(step) > std::numbers::pi) {
+          throw ConfigError(fmt::format(
+              "{}:{}: {}: expected a continuous (unwrapped) angle, changing by at most pi per "
+              "row, got a step of {:.3f} rad",
+              path, line_no, kAngle[static_cast<std::size_t>(a)], step));
+        }
+      }
+    }
     rec.t.push_back(v[0]);
     rec.x.push_back(x);
   }

@@ -1,9 +1,12 @@
 #include "deckland/sim/scenario.hpp"
 
 #include <cmath>
+#include <cstdio>
+#include <numbers>
 #include <stdexcept>
 #include <string>
 
+#include "deckland/sea/wave_field.hpp"
 #include "deckland/usv/hydrostatics.hpp"
 
 namespace deckland::sim {
@@ -83,6 +86,40 @@ bool whole_steps(double rate_hz, double dt_s) {
 
 }  // namespace
 
+void Scenario::validate_physics() const {
+  // Valid-looking values that no sea can have: a component steeper than the breaking limit
+  // of a progressive wave, H / L = 1/7 (Michell 1893; Stokes' limiting wave, 0.142), or a UAV
+  // that starts below the highest crest (the sum of the component amplitudes bounds the
+  // Gerstner surface's elevation).
+  const sea::WaveField field(waves);
+  double crest_m = 0.0;
+  for (int i = 0; i < field.num_components(); ++i) {
+    const sea::WaveComponent& c = field.component(i);
+    crest_m += c.amplitude_m;
+    if (c.wavenumber_radpm <= 0.0) continue;
+    const double length_m = 2.0 * std::numbers::pi / c.wavenumber_radpm;
+    const double height_m = 2.0 * c.amplitude_m;
+    if (height_m > length_m / 7.0) {
+      char msg[320];
+      std::snprintf(msg, sizeof msg,
+                    "sea.amplitude_m, sea.period_s: expected waves below the breaking limit "
+                    "H/L = 1/7 (Michell 1893), got component %d of %.2f s: %.2f m high on a "
+                    "%.2f m wavelength (H/L = %.2f; at most %.2f m high)",
+                    i + 1, 2.0 * std::numbers::pi / c.omega_radps, height_m, length_m,
+                    height_m / length_m, length_m / 7.0);
+      throw std::invalid_argument(msg);
+    }
+  }
+  if (start_phase == StartPhase::kFull && !(uav_start.altitude_m > crest_m)) {
+    char msg[200];
+    std::snprintf(msg, sizeof msg,
+                  "uav.start.altitude_m: expected a start above the highest crest of the sea "
+                  "(%.2f m, the sum of its component amplitudes), got %.2f m",
+                  crest_m, uav_start.altitude_m);
+    throw std::invalid_argument(msg);
+  }
+}
+
 void Scenario::validate() const {
   const double dt = flight.dt_s;
   require(dt > 0.0 && std::isfinite(dt), "flight.dt_s", "a positive step", dt);
@@ -126,6 +163,7 @@ void Scenario::validate() const {
           uav_start.heading_rad);
   require(std::isfinite(uav_start.altitude_m) && uav_start.altitude_m > 0.0, "uav_start.altitude_m",
           "a positive altitude", uav_start.altitude_m);
+  validate_physics();
   require(boat.start_xy_w.allFinite(), "boat.start_xy_w", "finite coordinates", 0.0);
   require(std::isfinite(boat.start_heading_rad), "boat.start_heading_rad", "a finite angle",
           boat.start_heading_rad);

@@ -237,8 +237,13 @@ struct Scenario {
   SuccessCriteria success{};
 
   /// @throws std::invalid_argument naming the first invalid field (world-level fields;
-  /// the module structs are checked by their constructors when the world is built).
+  /// the module structs are checked by their constructors when the world is built), and
+  /// for the physically impossible inputs of validate_physics().
   void validate() const;
+  /// Physically impossible inputs that each look valid: a sea component steeper than the
+  /// breaking limit (H/L > 1/7), a UAV that starts below the highest crest.
+  /// @throws std::invalid_argument naming the keys and the limit.
+  void validate_physics() const;
 
   /// The estimator defaults with the boat's pad lever arm (usv::PadParams) and still-water
   /// CoG height (hydrostatic rest state of usv::UsvParams{}).

@@ -83,6 +83,26 @@ TEST(ScenarioLoader, InconsistentModuleParametersNameTheFile) {
   EXPECT_EQ(msg.rfind(p + ": invalid scenario: ", 0), 0u) << msg;
 }
 
+// Values that each pass their range but no sea can have: a 0.39 m wavelength under an
+// 8 m wave, and a UAV starting below the crests of a Moderate sea.
+TEST(ScenarioLoader, PhysicallyImpossibleSeaOrStartNamesTheKeysAndTheLimit) {
+  const std::string dm = source_path("scenarios/paper/drift-moderate.yaml");
+  const std::string breaking = error_of([&] {
+    load_scenario_file(dm, {"sea.amplitude_m=4", "sea.period_s=0.5"});
+  });
+  EXPECT_NE(breaking.find("sea.amplitude_m, sea.period_s"), std::string::npos) << breaking;
+  EXPECT_NE(breaking.find("breaking limit H/L = 1/7"), std::string::npos) << breaking;
+  // Just below and above the limit for a 5 s wave (L = 39 m, the scale 1.5 shortest 26 m).
+  EXPECT_NO_THROW(load_scenario_file(dm, {"sea.amplitude_m=1.5", "sea.period_s=5"}));
+  const std::string low = error_of([&] { load_scenario_file(dm, {"uav.start.altitude_m=1.0"}); });
+  EXPECT_NE(low.find("uav.start.altitude_m: expected a start above the highest crest"),
+            std::string::npos)
+      << low;
+  // A follow start is placed at h_t above the pad, not at uav.start.altitude_m.
+  const std::string cmp = source_path("scenarios/paper/comparison-landing.yaml");
+  EXPECT_NO_THROW(load_scenario_file(cmp, {"uav.start.altitude_m=1.0"}));
+}
+
 TEST(ScenarioLoader, ReadsValuesConvertsDegreesAndKeepsDefaults) {
   const std::string p = write_file("values.yaml",
                                    "name: v\nmethod: mpc-no-faa\nstart_phase: follow\n"
