@@ -2,6 +2,8 @@
 /// The MPC-NE baseline on board (ne_pilot.hpp).
 #include "deckland/onboard/ne_pilot.hpp"
 
+#include <chrono>
+
 namespace deckland::onboard {
 
 using mission::State;
@@ -66,10 +68,13 @@ State NePilot::planner_state(State s) {
 }
 
 Pilot::PlanStep NePilot::on_plan(const planner::UavPlanState& x, State state) {
+  const auto t_solve = std::chrono::steady_clock::now();
   const baseline::MpcNePlanOutput& out =
       planner_.update(x, planner_state(state), deck_prediction());
+  const double solve_us =
+      std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t_solve).count();
   return PlanStep{out.status, out.qp_iterations, planner_.mpc().last().max_slack, &out.trajectory,
-                  kNaN};
+                  solve_us};
 }
 
 PlanSummary NePilot::plan_summary() const {

@@ -83,10 +83,8 @@ void World::Impl::mission_cycle(TraceSink* sink) {
   if (out.state == mission::State::kLanded) rotor_cmd.armed = false;
   if (out.trajectory == nullptr) return;
   controller.set_trajectory(*out.trajectory);  // the tracker accepts what the pilot's does
-  if (!std::isnan(out.solve_us)) {
-    solve_us_pending = out.solve_us;
-    if (sink) sink->plan(t, *out.trajectory, out.solve_us);
-  }
+  solve_us_pending = out.solve_us;
+  if (sink) sink->plan(t, *out.trajectory, out.solve_us);
 }
 
 void World::Impl::on_transition(const mission::MissionEvent& e) {

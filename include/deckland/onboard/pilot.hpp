@@ -135,7 +135,7 @@ struct CycleOutput {
   const mpc::Trajectory* trajectory = nullptr;
   PlanSummary plan{};
   /// Wall-clock time of the planner solve behind `trajectory` (steady_clock around the
-  /// reference and the MPC); NaN without a new plan or when the pilot does not time it [us].
+  /// reference and the MPC); NaN without a new plan [us].
   double solve_us = kNaN;
   bool deck_prediction_valid = false;
 };
