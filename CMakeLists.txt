@@ -12,6 +12,14 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
 option(DECKLAND_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(DECKLAND_BUILD_BENCH "Build the Google Benchmark programs" ON)
+# Opt-in instruction set, e.g. -DDECKLAND_ARCH=x86-64-v3 (AVX2, FMA). Applied to every
+# target of the build at once: libraries that share Eigen's fixed-size types must agree on
+# the vector width, or their objects disagree on alignment. Default: the compiler's
+# generic x86-64.
+set(DECKLAND_ARCH "" CACHE STRING "-march= for every deckland target (empty: the default)")
+if(DECKLAND_ARCH)
+  add_compile_options(-march=${DECKLAND_ARCH})
+endif()
 
 # Every dependency comes from Debian's packages (see scripts/deps).
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)

@@ -13,8 +13,11 @@
 
 #include <time.h>
 
+#include <Eigen/Cholesky>
+#include <Eigen/StdVector>
 #include "deckland/app/commands.hpp"
 #include "deckland/app/yaml_config.hpp"
+
 #include "deckland/mpc/alglib_qp.hpp"
 #include "replay_landing.hpp"
 
@@ -63,6 +66,41 @@ std::vector<double> time_cycles(mpc::LandingMpc& mpc, const std::vector<CycleInp
       if (p == 0 && r.status != mpc::MpcStatus::kSolved) ++failures;
     }
   }
+  return us;
+}
+
+/// The floor of a cycle, measured on the same QPs: one Eigen LLT of the condensed Hessian
+/// (kNv x kNv, the H of each recorded cycle) and one solve with its gradient, the least an
+/// unconstrained solve of the same problem must do. Returns per-cycle times of `passes`
+/// passes [us].
+std::vector<double> time_floor(mpc::LandingMpc& mpc, const std::vector<CycleInput>& inputs,
+                               int passes) {
+  using MatrixH = Eigen::Matrix<double, mpc::kNv, mpc::kNv>;
+  using VectorH = Eigen::Matrix<double, mpc::kNv, 1>;
+  std::vector<MatrixH, Eigen::aligned_allocator<MatrixH>> hs;
+  std::vector<VectorH, Eigen::aligned_allocator<VectorH>> gs;
+  mpc.reset();
+  for (const CycleInput& in : inputs) {
+    mpc.solve(in.t, in.x0, in.u_prev, in.reference, in.weights, in.d, in.over_pad);
+    hs.push_back(mpc.last_qp().H);
+    gs.push_back(mpc.last_qp().g);
+  }
+  std::vector<double> us;
+  us.reserve(inputs.size() * static_cast<std::size_t>(passes));
+  Eigen::LLT<MatrixH> llt(mpc::kNv);
+  VectorH x;
+  double sink = 0.0;
+  for (int p = 0; p < passes; ++p) {
+    for (std::size_t i = 0; i < hs.size(); ++i) {
+      const auto t0 = std::chrono::steady_clock::now();
+      llt.compute(hs[i]);
+      x.noalias() = llt.solve(gs[i]);
+      const auto t1 = std::chrono::steady_clock::now();
+      sink += x(0);
+      us.push_back(std::chrono::duration<double, std::micro>(t1 - t0).count());
+    }
+  }
+  if (!std::isfinite(sink)) us.clear();  // keeps the solves from being optimised away
   return us;
 }
 
@@ -125,12 +163,18 @@ void add_bench_command(CLI::App& app) {
       max_rel = std::max(max_rel, rel);
     }
     const double speedup = t_ours.median > 0.0 ? t_base.median / t_ours.median : 0.0;
+    mpc::LandingMpc for_floor(cfg.mpc, cfg.uav);
+    const Timing t_floor = summarise(time_floor(for_floor, inputs, opt->passes));
+    const double over_floor = t_floor.median > 0.0 ? t_ours.median / t_floor.median : 0.0;
     nlohmann::json j;
     j["horizon"] = mpc::kHorizon;
     j["cycles"] = inputs.size();
     j["cycle_us"] = timing_json(t_ours);
     j["baseline"] = {{"name", std::string(alglib.name())}, {"cycle_us", timing_json(t_base)}};
     j["speedup_median"] = speedup;
+    j["floor"] = {{"what", "one Eigen LLT of the condensed Hessian plus one solve"},
+                  {"us", timing_json(t_floor)}};
+    j["cycle_over_floor"] = over_floor;
     j["max_objective_rel_diff"] = max_rel;
     // Wall-clock (steady_clock) above; the thread's CPU time here, which leaves out the
     // time the process was preempted on a loaded machine.
@@ -154,8 +198,13 @@ void add_bench_command(CLI::App& app) {
     const Timing c_ours = summarise(cpu_ours);
     fmt::print("  {:<16} median {:8.1f} us  p99 {:8.1f} us  max {:8.1f} us  (thread CPU time)\n",
                "dual_active_set", c_ours.median, c_ours.p99, c_ours.max);
-    fmt::print("  speedup (median) {:.1f}x, max objective relative difference {:.2e}\n", speedup,
-               max_rel);
+    fmt::print(
+        "  {:<16} median {:8.1f} us  p99 {:8.1f} us  max {:8.1f} us  (one LLT of H + solve)\n",
+        "floor", t_floor.median, t_floor.p99, t_floor.max);
+    fmt::print(
+        "  speedup (median) {:.1f}x, cycle / floor {:.2f}, max objective relative difference "
+        "{:.2e}\n",
+        speedup, over_floor, max_rel);
   });
 }
 
