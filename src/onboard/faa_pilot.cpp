@@ -36,22 +36,22 @@ AddStatus FaaPilot::on_add(const sensing::UsvImuMeasurement& m) {
 }
 
 // A visual measurement the estimator queued is the newest visual contact.
-AddStatus FaaPilot::on_add(const sensing::AprilTagMeasurement& m) {
+template <class M>
+AddStatus FaaPilot::add_visual(const M& m, long& valid_count) {
   const AddStatus s = counted(est_.add(m));
   if (s == AddStatus::kAccepted) {
     note_visual(m.t_arrival);
-    ++own_counters().apriltag_valid;
+    ++valid_count;
   }
   return s;
 }
 
+AddStatus FaaPilot::on_add(const sensing::AprilTagMeasurement& m) {
+  return add_visual(m, own_counters().apriltag_valid);
+}
+
 AddStatus FaaPilot::on_add(const sensing::UvdarMeasurement& m) {
-  const AddStatus s = counted(est_.add(m));
-  if (s == AddStatus::kAccepted) {
-    note_visual(m.t_arrival);
-    ++own_counters().uvdar_valid;
-  }
-  return s;
+  return add_visual(m, own_counters().uvdar_valid);
 }
 
 void FaaPilot::on_feed(double t_s) {

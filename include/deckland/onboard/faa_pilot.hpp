@@ -43,6 +43,8 @@ class FaaPilot final : public Pilot {
   void add_estimator_counters(PilotCounters& c) const override;
 
   AddStatus counted(estimation::AddResult r);
+  template <class M>
+  AddStatus add_visual(const M& m, long& valid_count);
   /// The range finder's return as a deck-height measurement, placed in W with the
   /// odometry, when the beam's hit point falls on the predicted pad (shrunk by 0.2 m:
   /// elsewhere it may be the hull's edge or the water).
