@@ -37,6 +37,10 @@ DeckRecording load_deck_csv(const std::string& path) {
   while (std::getline(in, line)) {
     ++line_no;
     if (trim(line).empty()) continue;
+    if (trim(line).back() == ',') {  // getline yields no empty last cell: 13 numbers and a ','
+      throw ConfigError(
+          fmt::format("{}:{}: expected 13 columns, got an empty last column", path, line_no));
+    }
     std::stringstream ss(line);
     std::string cell;
     std::array<double, 13> v{};

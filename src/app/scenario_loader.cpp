@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <numbers>
 #include <sstream>
@@ -566,6 +567,11 @@ double random_unit(std::uint64_t seed, const std::string& key) {
 }
 
 ScenarioSource ScenarioSource::from_file(const std::string& path) {
+  // An ifstream opens a directory and reads it as empty: that would fly the defaults.
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) {
+    throw ConfigError(fmt::format("{}: expected a scenario file, got a directory", path));
+  }
   std::ifstream in(path);
   if (!in) {
     throw ConfigError(fmt::format("{}: cannot open the file", path));

@@ -56,6 +56,14 @@ TEST(DeckCsv, RefusesANonUniformTimeStep) {
   EXPECT_NE(msg.find(p + ":12: t: expected rows every 0.1 s"), std::string::npos) << msg;
 }
 
+TEST(DeckCsv, RefusesATrailingComma) {
+  const std::string p =
+      write_deck("comma.csv", 40, [](int, const std::string& l) { return l + ","; });
+  const std::string msg = error_of(p);
+  EXPECT_NE(msg.find(p + ":2: expected 13 columns, got an empty last column"), std::string::npos)
+      << msg;
+}
+
 TEST(DeckCsv, RefusesAnAngleJumpLargerThanPi) {
   // Row 20's yaw wrapped from about +3.02 to -3.26 rad: the interpolation would turn the
   // deck through a full circle in 0.1 s.

@@ -103,6 +103,12 @@ TEST(ScenarioLoader, PhysicallyImpossibleSeaOrStartNamesTheKeysAndTheLimit) {
   EXPECT_NO_THROW(load_scenario_file(cmp, {"uav.start.altitude_m=1.0"}));
 }
 
+TEST(ScenarioLoader, ADirectoryIsNotAScenario) {
+  const std::string dir = source_path("scenarios");
+  const std::string msg = error_of([&] { load_scenario_file(dir); });
+  EXPECT_EQ(msg, dir + ": expected a scenario file, got a directory");
+}
+
 TEST(ScenarioLoader, ReadsValuesConvertsDegreesAndKeepsDefaults) {
   const std::string p = write_file("values.yaml",
                                    "name: v\nmethod: mpc-no-faa\nstart_phase: follow\n"
