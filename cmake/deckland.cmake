@@ -1,5 +1,7 @@
 # Shared build settings and the per-module helpers.
 
+include(${CMAKE_CURRENT_LIST_DIR}/sanitize.cmake)
+
 add_library(deckland_warnings INTERFACE)
 target_compile_options(deckland_warnings INTERFACE
   -Wall -Wextra -Wpedantic -Werror -Wshadow -Wnon-virtual-dtor -Wold-style-cast
