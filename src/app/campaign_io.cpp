@@ -7,6 +7,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <limits>
 #include <mutex>
 #include <set>
@@ -301,21 +302,58 @@ CampaignMeta read_campaign_meta(const std::string& summary_path) {
   }
   nlohmann::json j;
   try {
-    in >> j;
+    // The whole file: parse() rejects text after the JSON value, which operator>> ignores.
+    j = nlohmann::json::parse(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
   } catch (const nlohmann::json::exception& e) {
     throw ConfigError(fmt::format("{}: invalid JSON: {}", summary_path, e.what()));
   }
-  if (j.value("schema", "") != "deckland.campaign.v1") {
+  // Every key is checked for its type before it is read: nlohmann's accessors would throw
+  // their own exceptions (type_error, out_of_range) for a summary.json that is valid JSON
+  // but not of the schema.
+  auto fail = [&](const std::string& key, const char* expected, const nlohmann::json& got) {
+    std::string shown = got.is_discarded() ? "nothing" : got.dump();
+    if (shown.size() > 40) shown = shown.substr(0, 37) + "...";
+    throw ConfigError(
+        fmt::format("{}: {}: expected {}, got {}", summary_path, key, expected, shown));
+  };
+  if (!j.is_object()) {
+    fail("schema", "deckland.campaign.v1 (a JSON object)", j);
+  }
+  if (!j.contains("schema") || j["schema"] != "deckland.campaign.v1") {
     throw ConfigError(fmt::format("{}: schema: expected deckland.campaign.v1, got {}", summary_path,
-                                  j.value("schema", std::string("nothing"))));
+                                  j.contains("schema") ? j["schema"].dump() : "nothing"));
   }
   CampaignMeta meta;
-  meta.campaign = j.value("campaign", "");
-  meta.seed = j.value("seed", std::uint64_t{0});
-  meta.wall_s = j.value("wall_s", 0.0);
-  meta.success_criteria = j.value("success_criteria", nlohmann::json::object());
-  for (const auto& g : j.at("groups")) {
-    meta.groups.emplace_back(g.value("name", ""), g.value("method", ""));
+  if (j.contains("campaign")) {
+    if (!j["campaign"].is_string()) fail("campaign", "a string", j["campaign"]);
+    meta.campaign = j["campaign"].get<std::string>();
+  }
+  if (j.contains("seed")) {
+    if (!j["seed"].is_number_unsigned()) fail("seed", "a non-negative integer", j["seed"]);
+    meta.seed = j["seed"].get<std::uint64_t>();
+  }
+  if (j.contains("wall_s")) {
+    if (!j["wall_s"].is_number()) fail("wall_s", "a number", j["wall_s"]);
+    meta.wall_s = j["wall_s"].get<double>();
+  }
+  if (j.contains("success_criteria")) {
+    if (!j["success_criteria"].is_object()) {
+      fail("success_criteria", "an object", j["success_criteria"]);
+    }
+    meta.success_criteria = j["success_criteria"];
+  }
+  if (!j.contains("groups") || !j["groups"].is_array()) {
+    fail("groups", "a list of groups",
+         j.contains("groups") ? j["groups"] : nlohmann::json(nlohmann::json::value_t::discarded));
+  }
+  for (const auto& g : j["groups"]) {
+    const std::string key = fmt::format("groups[{}]", meta.groups.size());
+    if (!g.is_object() || !g.contains("name") || !g["name"].is_string() ||
+        (g.contains("method") && !g["method"].is_string())) {
+      fail(key, "an object with a name and a method", g);
+    }
+    meta.groups.emplace_back(g["name"].get<std::string>(),
+                             g.contains("method") ? g["method"].get<std::string>() : "");
   }
   for (const auto& [k, v] : j.items()) {
     if (k != "schema" && k != "campaign" && k != "seed" && k != "runs" && k != "wall_s" &&
