@@ -7,6 +7,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <limits>
 #include <stdexcept>
 #include <string_view>
@@ -17,6 +18,9 @@ namespace deckland::app {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+/// Above any run's count (mission.max_aborted_landings is at most 1000), and small enough that
+/// no number of runs overflows the sum.
+constexpr double kMaxAbortedLandings = 1e6;
 
 std::size_t metric_index(std::string_view name) {
   for (std::size_t i = 0; i < kMetricNames.size(); ++i) {
@@ -47,11 +51,14 @@ std::vector<std::pair<std::string, std::string>> read_groups(const std::string& 
   std::ifstream in(path);
   if (!in) throw ConfigError(fmt::format("{}: cannot open the file", path));
   try {
-    in >> summary;
+    // The whole file: parse() rejects text after the JSON value, which operator>> ignores.
+    summary =
+        nlohmann::json::parse(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
   } catch (const nlohmann::json::exception& e) {
     throw ConfigError(fmt::format("{}: invalid JSON: {}", path, e.what()));
   }
-  if (!summary.is_object() || summary.value("schema", "") != "deckland.campaign.v1") {
+  if (!summary.is_object() || !summary.contains("schema") ||
+      summary["schema"] != "deckland.campaign.v1") {
     throw ConfigError(fmt::format("{}: schema: expected deckland.campaign.v1", path));
   }
   if (!summary.contains("groups") || !summary["groups"].is_array()) {
@@ -93,7 +100,12 @@ Report build_report(const std::string& dir) {
   nlohmann::json summary;
   const std::string summary_path = (fs::path(dir) / "summary.json").string();
   const auto groups = read_groups(summary_path, summary);
-  rep.campaign = summary.value("campaign", "");
+  if (summary.contains("campaign")) {
+    if (!summary["campaign"].is_string()) {
+      throw ConfigError(fmt::format("{}: campaign: expected a string", summary_path));
+    }
+    rep.campaign = summary["campaign"].get<std::string>();
+  }
   if (summary.contains("success_criteria")) rep.success_criteria = summary["success_criteria"];
   const std::string runs_path = (fs::path(dir) / "runs.csv").string();
   const std::vector<RunRecord> runs = read_runs_csv(runs_path);
@@ -117,8 +129,17 @@ Report build_report(const std::string& dir) {
     ReportGroup& g = per[static_cast<std::size_t>(r.group_index)];
     ++g.runs;
     g.successes += r.success ? 1 : 0;
-    if (std::isfinite(r.metrics[i_aborted])) {
-      g.aborted_landings += std::lround(r.metrics[i_aborted]);
+    // A count: a value that is not a non-negative integer a run can reach is a malformed
+    // runs.csv (std::lround of a huge value is undefined, and the sum could overflow).
+    const double aborted = r.metrics[i_aborted];
+    if (std::isfinite(aborted)) {
+      if (aborted < 0.0 || aborted > kMaxAbortedLandings || std::floor(aborted) != aborted) {
+        throw ConfigError(
+            fmt::format("{}: run {} of group '{}': aborted_landings: expected an integer in [0, "
+                        "{}], got {}",
+                        runs_path, r.run_index, r.group, kMaxAbortedLandings, aborted));
+      }
+      g.aborted_landings += static_cast<long>(aborted);
     }
     if (!r.touchdown) continue;
     ++g.touchdowns;
@@ -173,7 +194,8 @@ std::string format_report_markdown(const Report& rep) {
       "\nSuccess rate and failures over all runs; aborted landings summed over all runs "
       "(LANDING -> FOLLOW fallbacks); the other columns over the runs that touched down "
       "(std: sample standard deviation; '-': no touchdown).\n";
-  if (rep.success_criteria.is_object() && rep.success_criteria.contains("rule")) {
+  if (rep.success_criteria.is_object() && rep.success_criteria.contains("rule") &&
+      rep.success_criteria["rule"].is_string()) {
     out += fmt::format("Success: {}.\n", rep.success_criteria["rule"].get<std::string>());
   }
   return out;
