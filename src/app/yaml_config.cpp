@@ -33,6 +33,42 @@ int line_of(const YAML::Node& n) {
   return m.line >= 0 ? m.line + 1 : 0;
 }
 
+/// Whether `s` is well-formed UTF-8 (RFC 3629: no overlong forms, no surrogates, at most
+/// U+10FFFF). Strings read from a file end up in JSON outputs (run.json, summary.json), whose
+/// writer rejects anything else.
+bool is_utf8(const std::string& s) {
+  std::size_t i = 0;
+  const std::size_t n = s.size();
+  while (i < n) {
+    const auto c = static_cast<unsigned char>(s[i]);
+    std::size_t len = 0;
+    unsigned char lo = 0x80, hi = 0xBF;  // the range of the second byte
+    if (c < 0x80) {
+      ++i;
+      continue;
+    } else if (c >= 0xC2 && c <= 0xDF) {
+      len = 2;
+    } else if (c >= 0xE0 && c <= 0xEF) {
+      len = 3;
+      if (c == 0xE0) lo = 0xA0;  // overlong
+      if (c == 0xED) hi = 0x9F;  // surrogates
+    } else if (c >= 0xF0 && c <= 0xF4) {
+      len = 4;
+      if (c == 0xF0) lo = 0x90;  // overlong
+      if (c == 0xF4) hi = 0x8F;  // above U+10FFFF
+    } else {
+      return false;
+    }
+    if (n - i < len) return false;
+    for (std::size_t k = 1; k < len; ++k) {
+      const auto b = static_cast<unsigned char>(s[i + k]);
+      if (k == 1 ? (b < lo || b > hi) : (b < 0x80 || b > 0xBF)) return false;
+    }
+    i += len;
+  }
+  return true;
+}
+
 bool parse_double(const YAML::Node& n, double& out) {
   if (!n.IsScalar()) {
     return false;
@@ -221,6 +257,9 @@ void YamlMap::string(const std::string& key, std::string& out) {
   if (!n->IsScalar()) {
     fail(key, "a string", *n);
   }
+  if (!is_utf8(n->Scalar())) {
+    fail(key, "a UTF-8 string", *n);
+  }
   out = n->Scalar();
 }
 
@@ -349,6 +388,10 @@ void YamlMap::apply_override(const std::string& assignment, const std::string& o
     if (!next.IsDefined() || next.IsNull()) {
       cur[part] = YAML::Node(YAML::NodeType::Map);
       next = cur[part];
+      // A mapping the override made has no line in the file: errors about it name the
+      // override (the first one that made it).
+      origins_->emplace(join_path(path_, path.substr(0, dot)),
+                        origin.empty() ? "--set " + assignment : origin);
     } else if (!next.IsMap()) {
       throw ConfigError(
           fmt::format("--set {}: '{}' is not a mapping in {}", assignment, part, file_));
