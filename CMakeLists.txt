@@ -50,3 +50,9 @@ endif()
 if(DECKLAND_BUILD_TESTS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/tools/CMakeLists.txt)
   add_subdirectory(tools)
 endif()
+
+# Fuzz harness entry points, the fuzz-regression test and, with DECKLAND_FUZZ, the libFuzzer
+# targets (cmake/sanitize.cmake, README "Fuzzing and sanitizers").
+if(DECKLAND_FUZZ OR DECKLAND_BUILD_TESTS)
+  add_subdirectory(fuzz)
+endif()

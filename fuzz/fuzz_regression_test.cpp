@@ -1,0 +1,55 @@
+// Every input of fuzz/regressions/<target>/ (inputs that once crashed a fuzz target, or made
+// it throw an unexpected exception) through the target's entry point (fuzz_entries.hpp): each
+// must now be rejected with a clean error (app::ConfigError, std::invalid_argument or a plain
+// std::runtime_error, with a message), and nothing else may escape.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <string>
+#include <vector>
+
+#include "fuzz_entries.hpp"
+
+namespace deckland::fuzz {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::vector<fs::path> regression_inputs(const std::string& target) {
+  std::vector<fs::path> files;
+  const fs::path dir = fs::path(DECKLAND_SOURCE_DIR) / "fuzz" / "regressions" / target;
+  if (fs::is_directory(dir)) {
+    for (const auto& e : fs::directory_iterator(dir)) {
+      if (e.is_regular_file()) files.push_back(e.path());
+    }
+  }
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
+class FuzzRegression : public testing::TestWithParam<Target> {};
+
+TEST_P(FuzzRegression, EveryInputIsRejectedWithAMessage) {
+  const Target& target = GetParam();
+  for (const fs::path& file : regression_inputs(target.name)) {
+    SCOPED_TRACE(file.string());
+    std::ifstream in(file, std::ios::binary);
+    const std::string input((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    Outcome o;
+    EXPECT_NO_THROW(o = target.run(input));
+    EXPECT_FALSE(o.accepted);
+    EXPECT_FALSE(o.error.empty());
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Targets, FuzzRegression,
+                         testing::ValuesIn(targets().begin(), targets().end()),
+                         [](const testing::TestParamInfo<Target>& info) {
+                           return std::string(info.param.name);
+                         });
+
+}  // namespace
+}  // namespace deckland::fuzz
