@@ -96,7 +96,20 @@ YamlMap::YamlMap(YAML::Node node, std::string file, std::string path,
       file_(std::move(file)),
       path_(std::move(path)),
       read_keys_(std::move(read_keys)),
-      origins_(std::move(origins)) {}
+      origins_(std::move(origins)) {
+  // Keys are read as strings (finish(), the randomize and set sections): a key that is a
+  // list, a mapping or null is an error here, before yaml-cpp's bad conversion could be.
+  if (!node_.IsMap()) {
+    return;
+  }
+  for (const auto& kv : node_) {
+    if (!kv.first.IsScalar()) {
+      throw ConfigError(fmt::format("{}: {}: expected keys that are strings, got {} as a key",
+                                    location(path_, line_of(kv.first)),
+                                    path_.empty() ? "top level" : path_, describe(kv.first)));
+    }
+  }
+}
 
 std::string YamlMap::location(const std::string& full_key, int line) const {
   // The longest overridden prefix of the key (the key itself, or a mapping above it).

@@ -1,0 +1,3 @@
+groups:
+  - scenario: default.yaml
+    set: {[a]: 1}

@@ -1,0 +1,2 @@
+name: x
+randomize: {[a]: [0, 1]}

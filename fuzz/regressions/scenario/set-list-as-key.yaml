@@ -1,0 +1,2 @@
+name: x
+#set sea={[a]: 1}
