@@ -228,24 +228,57 @@ std::vector<RunRecord> read_runs_csv(const std::string& path) {
       throw ConfigError(
           fmt::format("{}:{}: expected {} columns, got {}", path, lineno, ncols, f.size()));
     }
+    // Every cell whole, as write_runs_csv writes it (std::stoi and friends alone would take
+    // "12abc" as 12 and "-1" as a seed of 2^64 - 1).
+    auto bad = [&](std::string_view column, const char* expected, const std::string& cell) {
+      return ConfigError(
+          fmt::format("{}:{}: {}: expected {}, got '{}'", path, lineno, column, expected, cell));
+    };
+    auto parse_index = [&](std::size_t col) {
+      const std::string& c = f[col];
+      const bool digits =
+          !c.empty() && c.size() <= 9 && c.find_first_not_of("0123456789") == c.npos;
+      if (!digits) throw bad(kFixed[col], "an integer in [0, 999999999]", c);
+      return std::stoi(c);
+    };
+    auto parse_flag = [&](std::size_t col) {
+      if (f[col] != "0" && f[col] != "1") throw bad(kFixed[col], "0 or 1", f[col]);
+      return f[col] == "1";
+    };
     RunRecord r;
-    try {
-      r.group = f[0];
-      r.method = f[1];
-      r.group_index = std::stoi(f[2]);
-      r.run_index = std::stoi(f[3]);
-      r.seed = std::stoull(f[4]);
-      r.touchdown = f[5] == "1";
-      r.success = f[6] == "1";
-      r.outcome = f[7];
-      for (std::size_t m = 0; m < kMetricNames.size(); ++m) {
-        const std::string s =
-            metric_col[m] == std::string::npos ? std::string("nan") : f[metric_col[m]];
-        r.metrics[m] =
-            s == "nan" || s.empty() ? std::numeric_limits<double>::quiet_NaN() : std::stod(s);
+    r.group = f[0];
+    r.method = f[1];
+    r.group_index = parse_index(2);
+    r.run_index = parse_index(3);
+    {
+      const std::string& c = f[4];
+      std::size_t used = 0;
+      bool ok = !c.empty() && c.find_first_not_of("0123456789") == c.npos;
+      try {
+        if (ok) r.seed = std::stoull(c, &used);
+      } catch (const std::exception&) {
+        ok = false;
       }
-    } catch (const std::exception&) {
-      throw ConfigError(fmt::format("{}:{}: malformed row", path, lineno));
+      if (!ok || used != c.size()) throw bad(kFixed[4], "a non-negative 64-bit integer", c);
+    }
+    r.touchdown = parse_flag(5);
+    r.success = parse_flag(6);
+    r.outcome = f[7];
+    for (std::size_t m = 0; m < kMetricNames.size(); ++m) {
+      const std::string s =
+          metric_col[m] == std::string::npos ? std::string("nan") : f[metric_col[m]];
+      if (s == "nan" || s.empty()) {
+        r.metrics[m] = std::numeric_limits<double>::quiet_NaN();
+        continue;
+      }
+      std::size_t used = 0;
+      bool ok = true;
+      try {
+        r.metrics[m] = std::stod(s, &used);
+      } catch (const std::exception&) {
+        ok = false;
+      }
+      if (!ok || used != s.size()) throw bad(kMetricNames[m], "a number or nan", s);
     }
     runs.push_back(std::move(r));
   }
