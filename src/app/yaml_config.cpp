@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <limits>
 #include <sstream>
@@ -126,6 +127,11 @@ std::string YamlMap::location(const std::string& full_key, int line) const {
 }
 
 YamlMap YamlMap::load_file(const std::string& path) {
+  // A directory opens as a stream that reads nothing, which would parse as an empty mapping.
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) {
+    throw ConfigError(fmt::format("{}: expected a file, got a directory", path));
+  }
   std::ifstream in(path);
   if (!in) {
     throw ConfigError(fmt::format("{}: cannot open the file", path));

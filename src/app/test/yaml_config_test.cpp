@@ -4,6 +4,7 @@
 
 #include <functional>
 #include <string>
+#include <vector>
 
 namespace deckland::app {
 namespace {
@@ -80,6 +81,37 @@ TEST(YamlConfig, InvalidYamlAndNonMappingTopLevel) {
             }).find("expected a mapping at the top level"),
             std::string::npos);
   EXPECT_NE(error_of([] { YamlMap::load_file("/nonexistent/deckland.yaml"); }).find("cannot open"),
+            std::string::npos);
+}
+
+// Found by fuzzing the loaders (fuzz/, README "Fuzzing and sanitizers"): each of these used to
+// escape as a yaml-cpp or nlohmann exception, or to load as an empty file.
+TEST(YamlConfig, KeysStringsAndFilesThatAreNotWhatTheyShouldBe) {
+  EXPECT_NE(error_of([] {
+              YamlMap::load_string("[a, b]: 1\n", "k.yaml");
+            }).find("k.yaml:1: top level: expected keys that are strings, got a list of 2 items"),
+            std::string::npos);
+  EXPECT_NE(error_of([] {
+              YamlMap::load_string("sea: {~: 1}\n", "k.yaml").map("sea");
+            }).find("sea: expected keys that are strings, got nothing (null)"),
+            std::string::npos);
+  EXPECT_NE(error_of([] {
+              std::string name;
+              YamlMap::load_string("name: a\xff b\n", "u.yaml").string("name", name);
+            }).find("u.yaml:1: name: expected a UTF-8 string"),
+            std::string::npos);
+  std::string ok;
+  YamlMap::load_string("name: \"\u00e9t\u00e9 \u2192 \U0001F6A2\"\n", "u.yaml").string("name", ok);
+  EXPECT_EQ(ok, "\u00e9t\u00e9 \u2192 \U0001F6A2");
+  EXPECT_NE(error_of([] { YamlMap::load_file(DECKLAND_SOURCE_DIR); }).find("got a directory"),
+            std::string::npos);
+  // An override's own mappings are named by the override.
+  YamlMap root = YamlMap::load_string("name: x\n", "o.yaml");
+  root.apply_override("randomize.usv.start.x_m=[-5, 5]");
+  std::vector<double> lohi;
+  EXPECT_NE(error_of([&] {
+              root.map("randomize").numbers("usv", lohi, 2, -10, 10);
+            }).find("--set randomize.usv.start.x_m=[-5, 5]: randomize.usv: expected a list"),
             std::string::npos);
 }
 
