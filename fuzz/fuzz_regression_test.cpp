@@ -7,7 +7,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
-#include <iterator>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -37,7 +37,9 @@ TEST_P(FuzzRegression, EveryInputIsRejectedWithAMessage) {
   for (const fs::path& file : regression_inputs(target.name)) {
     SCOPED_TRACE(file.string());
     std::ifstream in(file, std::ios::binary);
-    const std::string input((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    std::stringstream text;
+    text << in.rdbuf();
+    const std::string input = text.str();
     Outcome o;
     EXPECT_NO_THROW(o = target.run(input));
     EXPECT_FALSE(o.accepted);
@@ -45,11 +47,12 @@ TEST_P(FuzzRegression, EveryInputIsRejectedWithAMessage) {
   }
 }
 
+std::string target_name(const testing::TestParamInfo<Target>& param) {
+  return param.param.name;
+}
+
 INSTANTIATE_TEST_SUITE_P(Targets, FuzzRegression,
-                         testing::ValuesIn(targets().begin(), targets().end()),
-                         [](const testing::TestParamInfo<Target>& info) {
-                           return std::string(info.param.name);
-                         });
+                         testing::ValuesIn(targets().begin(), targets().end()), target_name);
 
 }  // namespace
 }  // namespace deckland::fuzz
