@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <ostream>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -14,6 +15,12 @@
 #include "fuzz_entries.hpp"
 
 namespace deckland::fuzz {
+
+/// gtest's name of a parameter (found by argument-dependent lookup).
+void PrintTo(const Target& target, std::ostream* os) {
+  *os << target.name;
+}
+
 namespace {
 
 namespace fs = std::filesystem;
