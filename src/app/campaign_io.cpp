@@ -7,6 +7,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <limits>
 #include <mutex>
 #include <set>
@@ -227,24 +228,57 @@ std::vector<RunRecord> read_runs_csv(const std::string& path) {
       throw ConfigError(
           fmt::format("{}:{}: expected {} columns, got {}", path, lineno, ncols, f.size()));
     }
+    // Every cell whole, as write_runs_csv writes it (std::stoi and friends alone would take
+    // "12abc" as 12 and "-1" as a seed of 2^64 - 1).
+    auto bad = [&](std::string_view column, const char* expected, const std::string& cell) {
+      return ConfigError(
+          fmt::format("{}:{}: {}: expected {}, got '{}'", path, lineno, column, expected, cell));
+    };
+    auto parse_index = [&](std::size_t col) {
+      const std::string& c = f[col];
+      const bool digits =
+          !c.empty() && c.size() <= 9 && c.find_first_not_of("0123456789") == c.npos;
+      if (!digits) throw bad(kFixed[col], "an integer in [0, 999999999]", c);
+      return std::stoi(c);
+    };
+    auto parse_flag = [&](std::size_t col) {
+      if (f[col] != "0" && f[col] != "1") throw bad(kFixed[col], "0 or 1", f[col]);
+      return f[col] == "1";
+    };
     RunRecord r;
-    try {
-      r.group = f[0];
-      r.method = f[1];
-      r.group_index = std::stoi(f[2]);
-      r.run_index = std::stoi(f[3]);
-      r.seed = std::stoull(f[4]);
-      r.touchdown = f[5] == "1";
-      r.success = f[6] == "1";
-      r.outcome = f[7];
-      for (std::size_t m = 0; m < kMetricNames.size(); ++m) {
-        const std::string s =
-            metric_col[m] == std::string::npos ? std::string("nan") : f[metric_col[m]];
-        r.metrics[m] =
-            s == "nan" || s.empty() ? std::numeric_limits<double>::quiet_NaN() : std::stod(s);
+    r.group = f[0];
+    r.method = f[1];
+    r.group_index = parse_index(2);
+    r.run_index = parse_index(3);
+    {
+      const std::string& c = f[4];
+      std::size_t used = 0;
+      bool ok = !c.empty() && c.find_first_not_of("0123456789") == c.npos;
+      try {
+        if (ok) r.seed = std::stoull(c, &used);
+      } catch (const std::exception&) {
+        ok = false;
       }
-    } catch (const std::exception&) {
-      throw ConfigError(fmt::format("{}:{}: malformed row", path, lineno));
+      if (!ok || used != c.size()) throw bad(kFixed[4], "a non-negative 64-bit integer", c);
+    }
+    r.touchdown = parse_flag(5);
+    r.success = parse_flag(6);
+    r.outcome = f[7];
+    for (std::size_t m = 0; m < kMetricNames.size(); ++m) {
+      const std::string s =
+          metric_col[m] == std::string::npos ? std::string("nan") : f[metric_col[m]];
+      if (s == "nan" || s.empty()) {
+        r.metrics[m] = std::numeric_limits<double>::quiet_NaN();
+        continue;
+      }
+      std::size_t used = 0;
+      bool ok = true;
+      try {
+        r.metrics[m] = std::stod(s, &used);
+      } catch (const std::exception&) {
+        ok = false;
+      }
+      if (!ok || used != s.size()) throw bad(kMetricNames[m], "a number or nan", s);
     }
     runs.push_back(std::move(r));
   }
@@ -301,21 +335,58 @@ CampaignMeta read_campaign_meta(const std::string& summary_path) {
   }
   nlohmann::json j;
   try {
-    in >> j;
+    // The whole file: parse() rejects text after the JSON value, which operator>> ignores.
+    j = nlohmann::json::parse(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
   } catch (const nlohmann::json::exception& e) {
     throw ConfigError(fmt::format("{}: invalid JSON: {}", summary_path, e.what()));
   }
-  if (j.value("schema", "") != "deckland.campaign.v1") {
+  // Every key is checked for its type before it is read: nlohmann's accessors would throw
+  // their own exceptions (type_error, out_of_range) for a summary.json that is valid JSON
+  // but not of the schema.
+  auto fail = [&](const std::string& key, const char* expected, const nlohmann::json& got) {
+    std::string shown = got.is_discarded() ? "nothing" : got.dump();
+    if (shown.size() > 40) shown = shown.substr(0, 37) + "...";
+    throw ConfigError(
+        fmt::format("{}: {}: expected {}, got {}", summary_path, key, expected, shown));
+  };
+  if (!j.is_object()) {
+    fail("schema", "deckland.campaign.v1 (a JSON object)", j);
+  }
+  if (!j.contains("schema") || j["schema"] != "deckland.campaign.v1") {
     throw ConfigError(fmt::format("{}: schema: expected deckland.campaign.v1, got {}", summary_path,
-                                  j.value("schema", std::string("nothing"))));
+                                  j.contains("schema") ? j["schema"].dump() : "nothing"));
   }
   CampaignMeta meta;
-  meta.campaign = j.value("campaign", "");
-  meta.seed = j.value("seed", std::uint64_t{0});
-  meta.wall_s = j.value("wall_s", 0.0);
-  meta.success_criteria = j.value("success_criteria", nlohmann::json::object());
-  for (const auto& g : j.at("groups")) {
-    meta.groups.emplace_back(g.value("name", ""), g.value("method", ""));
+  if (j.contains("campaign")) {
+    if (!j["campaign"].is_string()) fail("campaign", "a string", j["campaign"]);
+    meta.campaign = j["campaign"].get<std::string>();
+  }
+  if (j.contains("seed")) {
+    if (!j["seed"].is_number_unsigned()) fail("seed", "a non-negative integer", j["seed"]);
+    meta.seed = j["seed"].get<std::uint64_t>();
+  }
+  if (j.contains("wall_s")) {
+    if (!j["wall_s"].is_number()) fail("wall_s", "a number", j["wall_s"]);
+    meta.wall_s = j["wall_s"].get<double>();
+  }
+  if (j.contains("success_criteria")) {
+    if (!j["success_criteria"].is_object()) {
+      fail("success_criteria", "an object", j["success_criteria"]);
+    }
+    meta.success_criteria = j["success_criteria"];
+  }
+  if (!j.contains("groups") || !j["groups"].is_array()) {
+    fail("groups", "a list of groups",
+         j.contains("groups") ? j["groups"] : nlohmann::json(nlohmann::json::value_t::discarded));
+  }
+  for (const auto& g : j["groups"]) {
+    const std::string key = fmt::format("groups[{}]", meta.groups.size());
+    if (!g.is_object() || !g.contains("name") || !g["name"].is_string() ||
+        (g.contains("method") && !g["method"].is_string())) {
+      fail(key, "an object with a name and a method", g);
+    }
+    meta.groups.emplace_back(g["name"].get<std::string>(),
+                             g.contains("method") ? g["method"].get<std::string>() : "");
   }
   for (const auto& [k, v] : j.items()) {
     if (k != "schema" && k != "campaign" && k != "seed" && k != "runs" && k != "wall_s" &&

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <limits>
 #include <sstream>
@@ -33,6 +34,42 @@ int line_of(const YAML::Node& n) {
   return m.line >= 0 ? m.line + 1 : 0;
 }
 
+/// Whether `s` is well-formed UTF-8 (RFC 3629: no overlong forms, no surrogates, at most
+/// U+10FFFF). Strings read from a file end up in JSON outputs (run.json, summary.json), whose
+/// writer rejects anything else.
+bool is_utf8(const std::string& s) {
+  std::size_t i = 0;
+  const std::size_t n = s.size();
+  while (i < n) {
+    const auto c = static_cast<unsigned char>(s[i]);
+    std::size_t len = 0;
+    unsigned char lo = 0x80, hi = 0xBF;  // the range of the second byte
+    if (c < 0x80) {
+      ++i;
+      continue;
+    } else if (c >= 0xC2 && c <= 0xDF) {
+      len = 2;
+    } else if (c >= 0xE0 && c <= 0xEF) {
+      len = 3;
+      if (c == 0xE0) lo = 0xA0;  // overlong
+      if (c == 0xED) hi = 0x9F;  // surrogates
+    } else if (c >= 0xF0 && c <= 0xF4) {
+      len = 4;
+      if (c == 0xF0) lo = 0x90;  // overlong
+      if (c == 0xF4) hi = 0x8F;  // above U+10FFFF
+    } else {
+      return false;
+    }
+    if (n - i < len) return false;
+    for (std::size_t k = 1; k < len; ++k) {
+      const auto b = static_cast<unsigned char>(s[i + k]);
+      if (k == 1 ? (b < lo || b > hi) : (b < 0x80 || b > 0xBF)) return false;
+    }
+    i += len;
+  }
+  return true;
+}
+
 bool parse_double(const YAML::Node& n, double& out) {
   if (!n.IsScalar()) {
     return false;
@@ -60,7 +97,20 @@ YamlMap::YamlMap(YAML::Node node, std::string file, std::string path,
       file_(std::move(file)),
       path_(std::move(path)),
       read_keys_(std::move(read_keys)),
-      origins_(std::move(origins)) {}
+      origins_(std::move(origins)) {
+  // Keys are read as strings (finish(), the randomize and set sections): a key that is a
+  // list, a mapping or null is an error here, before yaml-cpp's bad conversion could be.
+  if (!node_.IsMap()) {
+    return;
+  }
+  for (const auto& kv : node_) {
+    if (!kv.first.IsScalar()) {
+      throw ConfigError(fmt::format("{}: {}: expected keys that are strings, got {} as a key",
+                                    location(path_, line_of(kv.first)),
+                                    path_.empty() ? "top level" : path_, describe(kv.first)));
+    }
+  }
+}
 
 std::string YamlMap::location(const std::string& full_key, int line) const {
   // The longest overridden prefix of the key (the key itself, or a mapping above it).
@@ -77,6 +127,11 @@ std::string YamlMap::location(const std::string& full_key, int line) const {
 }
 
 YamlMap YamlMap::load_file(const std::string& path) {
+  // A directory opens as a stream that reads nothing, which would parse as an empty mapping.
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) {
+    throw ConfigError(fmt::format("{}: expected a file, got a directory", path));
+  }
   std::ifstream in(path);
   if (!in) {
     throw ConfigError(fmt::format("{}: cannot open the file", path));
@@ -221,6 +276,9 @@ void YamlMap::string(const std::string& key, std::string& out) {
   if (!n->IsScalar()) {
     fail(key, "a string", *n);
   }
+  if (!is_utf8(n->Scalar())) {
+    fail(key, "a UTF-8 string", *n);
+  }
   out = n->Scalar();
 }
 
@@ -349,6 +407,10 @@ void YamlMap::apply_override(const std::string& assignment, const std::string& o
     if (!next.IsDefined() || next.IsNull()) {
       cur[part] = YAML::Node(YAML::NodeType::Map);
       next = cur[part];
+      // A mapping the override made has no line in the file: errors about it name the
+      // override (the first one that made it).
+      origins_->emplace(join_path(path_, path.substr(0, dot)),
+                        origin.empty() ? "--set " + assignment : origin);
     } else if (!next.IsMap()) {
       throw ConfigError(
           fmt::format("--set {}: '{}' is not a mapping in {}", assignment, part, file_));
