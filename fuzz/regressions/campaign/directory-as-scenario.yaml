@@ -1,0 +1,3 @@
+groups:
+  - scenario: .
+    name: dir
