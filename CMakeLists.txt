@@ -44,7 +44,7 @@ include(cmake/deckland.cmake)
 # One library target per module (DESIGN.md §1). Modules are listed from the
 # bottom of the dependency graph up; a module folder without a CMakeLists.txt
 # is not built yet.
-set(DECKLAND_MODULES math uav mpc sea usv sensing estimation mission planner control baseline onboard sim app)
+set(DECKLAND_MODULES math uav mpc sea usv sensing estimation mission planner control baseline onboard sim app ros_facade)
 foreach(module IN LISTS DECKLAND_MODULES)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/${module}/CMakeLists.txt)
     add_subdirectory(src/${module})

@@ -17,24 +17,6 @@ namespace {
 
 constexpr double kRadToDeg = 180.0 / std::numbers::pi;
 
-std::string_view plan_status_name(planner::PlanStatus s) {
-  switch (s) {
-    case planner::PlanStatus::kPlanned:
-      return "planned";
-    case planner::PlanStatus::kFallback:
-      return "fallback";
-    case planner::PlanStatus::kNotDue:
-      return "not_due";
-    case planner::PlanStatus::kNotPlanning:
-      return "not_planning";
-    case planner::PlanStatus::kNoPrediction:
-      return "no_prediction";
-    case planner::PlanStatus::kInvalidInput:
-      return "invalid_input";
-  }
-  return "unknown";
-}
-
 /// JSON number or null for NaN/inf.
 nlohmann::json num(double v) {
   return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json();
@@ -89,7 +71,7 @@ class CsvTrace : public sim::TraceSink {
     for (int i = 0; i < 3; ++i) add(r.ref_a_w[i]);
     add(r.ref_heading_rad * kRadToDeg);
     line += fmt::format(",{},{},{},{},{}", mission::to_string(r.state), mission::to_string(r.phase),
-                        plan_status_name(r.plan_status), mpc::to_string(r.mpc_status),
+                        planner::to_string(r.plan_status), mpc::to_string(r.mpc_status),
                         r.mpc_iterations);
     add(r.d_to_deck_m);
     add(r.thrust_cmd_n);

@@ -303,4 +303,22 @@ const PlanOutput& TrajectoryGenerator::update(const UavPlanState& uav, State sta
   return out_;
 }
 
+std::string_view to_string(PlanStatus s) {
+  switch (s) {
+    case PlanStatus::kPlanned:
+      return "planned";
+    case PlanStatus::kFallback:
+      return "fallback";
+    case PlanStatus::kNotDue:
+      return "not_due";
+    case PlanStatus::kNotPlanning:
+      return "not_planning";
+    case PlanStatus::kNoPrediction:
+      return "no_prediction";
+    case PlanStatus::kInvalidInput:
+      return "invalid_input";
+  }
+  return "unknown";
+}
+
 }  // namespace deckland::planner

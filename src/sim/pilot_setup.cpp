@@ -1,6 +1,10 @@
 #include "deckland/sim/pilot_setup.hpp"
 
 #include <algorithm>
+#include <memory>
+#include <utility>
+
+#include "deckland/sim/pilot_port.hpp"
 
 #include "world_setup.hpp"
 
@@ -78,6 +82,12 @@ std::unique_ptr<onboard::Pilot> make_pilot(const Scenario& s) {
       return std::make_unique<onboard::NePilot>(ne_pilot_params(s));
   }
   return nullptr;
+}
+
+LocalPilotPort::LocalPilotPort(std::unique_ptr<onboard::Pilot> pilot) : pilot_(std::move(pilot)) {}
+
+std::unique_ptr<PilotPort> make_pilot_port(const Scenario& s) {
+  return std::make_unique<LocalPilotPort>(make_pilot(s));
 }
 
 }  // namespace deckland::sim

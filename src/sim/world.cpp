@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <memory>
+#include <utility>
 
 #include "deckland/math/rotation.hpp"
 #include "deckland/sim/pilot_setup.hpp"
@@ -50,7 +51,7 @@ struct Start {
 
 }  // namespace
 
-World::Impl::Impl(const Scenario& s, std::uint64_t sd)
+World::Impl::Impl(const Scenario& s, std::uint64_t sd, std::unique_ptr<PilotPort> port)
     : sc(validated(s)),
       seed(sd),
       dt(s.flight.dt_s),
@@ -75,7 +76,7 @@ World::Impl::Impl(const Scenario& s, std::uint64_t sd)
       uvdar(s.uvdar, stream_seed(sd, kUvdar), 0.0),
       uav_imu(s.uav_imu, stream_seed(sd, kUavImu)),
       range_finder(s.range_finder, stream_seed(sd, kRangeFinder)),
-      pilot(make_pilot(s)),
+      pilot(port ? std::move(port) : make_pilot_port(s)),
       controller(controller_params(s)),
       uav(flight_params(s), stream_seed(sd, kFlight)),
       surfaces(waves, s.usv) {
@@ -189,7 +190,9 @@ bool World::Impl::step(TraceSink* sink) {
 }
 
 World::World(const Scenario& scenario, std::uint64_t seed)
-    : impl_(std::make_unique<Impl>(scenario, seed)) {}
+    : impl_(std::make_unique<Impl>(scenario, seed, nullptr)) {}
+World::World(const Scenario& scenario, std::uint64_t seed, std::unique_ptr<PilotPort> port)
+    : impl_(std::make_unique<Impl>(scenario, seed, std::move(port))) {}
 World::~World() = default;
 
 bool World::step(TraceSink* sink) {
@@ -209,7 +212,7 @@ bool World::finished() const {
   return impl_->finished;
 }
 mission::State World::mission_state() const {
-  return impl_->pilot->mission().state();
+  return impl_->pilot->state();
 }
 const RunResult& World::result() const {
   return impl_->result;

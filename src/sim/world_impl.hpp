@@ -25,6 +25,7 @@
 #include "deckland/sensing/usv_sensors.hpp"
 #include "deckland/sensing/uvdar.hpp"
 #include "deckland/sim/boat_run.hpp"
+#include "deckland/sim/pilot_port.hpp"
 #include "deckland/sim/uav_flight_sim.hpp"
 #include "deckland/sim/uav_sensors.hpp"
 #include "deckland/sim/world.hpp"
@@ -73,7 +74,9 @@ struct World::Impl {
   RangeSample range_sample{};
 
   // --- the on-board stack and the flight controller -------------------------------------
-  std::unique_ptr<onboard::Pilot> pilot;  ///< sim::make_pilot(sc): the scenario's method
+  /// The scenario's method in process (make_pilot_port), or a host's port to a stack in
+  /// another process.
+  std::unique_ptr<PilotPort> pilot;
   control::FlightController controller;
 
   // --- UAV physics ---------------------------------------------------------------------------
@@ -95,7 +98,7 @@ struct World::Impl {
   double solve_us_pending = kNaN;  ///< solve time of a plan not yet in a trace row [us]
 
   // --- methods (world.cpp, world_estimation.cpp, world_uav.cpp, world_metrics.cpp) ---
-  Impl(const Scenario& s, std::uint64_t sd);
+  Impl(const Scenario& s, std::uint64_t sd, std::unique_ptr<PilotPort> port);
   static const Scenario& validated(const Scenario& s) {
     s.validate();
     return s;

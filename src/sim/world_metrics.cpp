@@ -101,8 +101,8 @@ void World::Impl::finish() {
   if (finished) return;
   finished = true;
   result.end_time_s = t;
-  result.final_state = pilot->mission().state();
-  result.metrics.aborted_landings = pilot->mission().aborted_landings();
+  result.final_state = pilot->state();
+  result.metrics.aborted_landings = pilot->aborted_landings();
   if (!result.touchdown && std::isnan(result.metrics.total_time_s)) {
     result.metrics.total_time_s = t;
   }
@@ -133,9 +133,9 @@ void World::Impl::trace(TraceSink& sink) {
   row.ref_v_w = r.v_w;
   row.ref_a_w = r.a_w;
   row.ref_heading_rad = r.heading_rad;
-  row.state = pilot->mission().state();
-  row.phase = pilot->mission().phase();
-  const onboard::PlanSummary& plan = pilot->last_output().plan;
+  row.state = pilot->state();
+  row.phase = pilot->phase();
+  const onboard::PlanSummary& plan = pilot->last_plan();
   row.plan_status = plan.status;
   row.mpc_status = plan.mpc_status;
   row.mpc_iterations = plan.iterations;
@@ -144,7 +144,7 @@ void World::Impl::trace(TraceSink& sink) {
   row.feet_in_contact = uav.contact().feet_in_contact;
   row.t_last_visual_s = pilot->t_last_visual_s();
   row.t_last_link_s = pilot->t_last_link_s();
-  row.touchdown_detected = pilot->touchdown().touchdown();
+  row.touchdown_detected = pilot->touchdown_detected();
   row.rotor_omega_radps = uav.state().rotor_omega_radps;
   row.solve_us = solve_us_pending;
   solve_us_pending = kNaN;

@@ -65,9 +65,8 @@ void World::Impl::sample_uav_sensors() {
     if (!rotor_cmd.armed) in.thrust_cmd_n = 0.0;
     in.specific_force_z_mps2 = imu_sample.specific_force_b.z();
     pilot->add(in);
-    const mission::TouchdownDetector& detector = pilot->touchdown();
-    if (detector.touchdown() && std::isnan(result.touchdown_detected_time_s)) {
-      result.touchdown_detected_time_s = detector.detection_time_s();
+    if (pilot->touchdown_detected() && std::isnan(result.touchdown_detected_time_s)) {
+      result.touchdown_detected_time_s = pilot->touchdown_time_s();
     }
   }
 }

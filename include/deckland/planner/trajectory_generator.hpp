@@ -32,6 +32,7 @@
 /// Rates (§5.3): 10 Hz in NAVIGATION, 50 Hz in FOLLOW and LANDING.
 
 #include <array>
+#include <string_view>
 
 #include "deckland/mission/landing_profile.hpp"
 #include "deckland/mission/state.hpp"
@@ -99,6 +100,8 @@ enum class PlanStatus {
   kNoPrediction,  ///< the state needs a deck prediction and none is valid
   kInvalidInput,  ///< NaN in the UAV state
 };
+/// "planned", "fallback", "not_due", "not_planning", "no_prediction", "invalid_input".
+std::string_view to_string(PlanStatus s);
 
 struct PlanOutput {
   PlanStatus status = PlanStatus::kNotPlanning;

@@ -34,6 +34,7 @@
 
 #include "deckland/mission/state.hpp"
 #include "deckland/sea/wave_field.hpp"
+#include "deckland/sim/pilot_port.hpp"
 #include "deckland/sim/run_result.hpp"
 #include "deckland/sim/scenario.hpp"
 
@@ -73,6 +74,9 @@ class World {
  public:
   /// @throws std::invalid_argument for an invalid scenario.
   World(const Scenario& scenario, std::uint64_t seed);
+  /// The same world with the on-board stack behind `port` (a software-in-the-loop host's;
+  /// nullptr: the scenario's method in process).
+  World(const Scenario& scenario, std::uint64_t seed, std::unique_ptr<PilotPort> port);
   ~World();
   World(const World&) = delete;
   World& operator=(const World&) = delete;

@@ -1,0 +1,35 @@
+# ros_facade/: the C++17-clean interface the ROS 1 packages (ros/) reach deckland through
+# (include/deckland/ros_facade/facade.hpp). A shared library that links the deckland modules
+# privately and exports only the facade, so the ROS side, which must compile as C++17, sees
+# nothing of deckland's C++20 headers. GeographicLib (Debian's libgeographiclib-dev) gives the
+# local ENU plane of the GNSS fixes.
+find_library(DECKLAND_GEOGRAPHICLIB GeographicLib REQUIRED)
+
+file(GLOB DECKLAND_ROS_FACADE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_library(deckland_ros_facade SHARED ${DECKLAND_ROS_FACADE_SOURCES})
+add_library(deckland::ros_facade ALIAS deckland_ros_facade)
+target_include_directories(deckland_ros_facade PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+                                                      $<INSTALL_INTERFACE:include>)
+target_link_libraries(deckland_ros_facade PRIVATE deckland::app ${DECKLAND_GEOGRAPHICLIB}
+                                                  deckland_warnings)
+set_target_properties(deckland_ros_facade PROPERTIES
+  CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON EXPORT_NAME ros_facade
+  VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
+target_link_options(deckland_ros_facade PRIVATE -Wl,--exclude-libs,ALL -Wl,--no-undefined)
+install(TARGETS deckland_ros_facade EXPORT deckland-targets
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+
+# The facade header compiles as C++17 with every warning, on its own: the ROS packages'
+# contract, checked in every build (not only where ROS is installed).
+add_library(deckland_ros_facade_cxx17_check OBJECT test/cxx17_check.cpp)
+target_include_directories(deckland_ros_facade_cxx17_check PRIVATE ${PROJECT_SOURCE_DIR}/include)
+target_link_libraries(deckland_ros_facade_cxx17_check PRIVATE deckland_warnings)
+set_target_properties(deckland_ros_facade_cxx17_check PROPERTIES CXX_STANDARD 17)
+
+file(GLOB DECKLAND_ROS_FACADE_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test/*_test.cpp)
+if(DECKLAND_ROS_FACADE_TESTS)
+  # The conversions are tested through the internal header, so the test links the modules too.
+  deckland_test(ros_facade_test SOURCES ${DECKLAND_ROS_FACADE_TESTS} ${DECKLAND_ROS_FACADE_SOURCES}
+                DEPS deckland::app ${DECKLAND_GEOGRAPHICLIB})
+  target_include_directories(ros_facade_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+endif()
