@@ -52,6 +52,7 @@ foreach(module IN LISTS DECKLAND_MODULES)
 endforeach()
 
 include(cmake/install.cmake)
+include(cmake/ros.cmake)
 
 if(DECKLAND_BUILD_BENCH AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt)
   add_subdirectory(bench)

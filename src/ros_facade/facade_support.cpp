@@ -4,6 +4,10 @@
 
 #include <stdexcept>
 
+#include <Eigen/Geometry>
+
+#include "deckland/math/rotation.hpp"
+
 #include "deckland/app/yaml_config.hpp"
 #include "deckland/mpc/landing_mpc.hpp"
 
@@ -33,6 +37,17 @@ const char* to_string(Verdict v) {
       return "rejected";
   }
   return "unknown";
+}
+
+Quat quaternion_from_euler(const Vec3& euler) {
+  const Eigen::Quaterniond q(math::rotation_from_euler(Eigen::Vector3d(euler.x, euler.y, euler.z)));
+  return {q.x(), q.y(), q.z(), q.w()};
+}
+
+Vec3 euler_from_quaternion(const Quat& q) {
+  const Eigen::Vector3d e = math::euler_from_rotation(
+      Eigen::Quaterniond(q.w, q.x, q.y, q.z).normalized().toRotationMatrix());
+  return {e.x(), e.y(), e.z()};
 }
 
 void Outbox::clear() {

@@ -26,8 +26,7 @@ Eigen::Vector3d vec(const Vec3& v) {
   return {v.x, v.y, v.z};
 }
 Quat quat(const Eigen::Vector3d& euler) {
-  const Eigen::Quaterniond q(math::rotation_from_euler(euler));
-  return {q.x(), q.y(), q.z(), q.w()};
+  return quaternion_from_euler({euler.x(), euler.y(), euler.z()});
 }
 
 template <typename M>

@@ -127,6 +127,11 @@ struct TimeBase {
   }
 };
 
+/// The quaternion of ZYX Euler angles [roll, pitch, yaw] (math::rotation_from_euler).
+DECKLAND_ROS_API Quat quaternion_from_euler(const Vec3& euler);
+/// ZYX Euler angles [roll, pitch, yaw] of a quaternion (math::euler_from_rotation).
+DECKLAND_ROS_API Vec3 euler_from_quaternion(const Quat& q);
+
 /// What the facade did with a message (the node counts each and warns, throttled).
 enum class Verdict : std::uint8_t {
   kAccepted,
@@ -260,7 +265,7 @@ class DECKLAND_ROS_API Stack {
 
 /// What the simulated world hands to the on-board stack between two cycles, as messages,
 /// in the order the world produced them within each topic.
-struct Outbox {
+struct DECKLAND_ROS_API Outbox {
   std::vector<Odometry> uav_odometry;
   std::vector<NavSatFix> usv_gnss;
   std::vector<TwistWithCovariance> usv_gnss_velocity;
