@@ -71,7 +71,7 @@ class SimNode {
     pnh_.param("seed", seed, seed);
     seed_ = static_cast<std::uint64_t>(seed);
     host_ = std::make_unique<df::SimHost>(config_, seed_, 0.0);
-    pnh_.param("lockstep_sleep_us", sleep_us_, 300.0);
+    pnh_.param("lockstep_sleep_us", sleep_us_, 1000.0);
     pnh_.param("status_timeout_s", timeout_s_, 10.0);
     pnh_.param<std::string>("mute_on_state", mute_state_, "");
     pnh_.param("mute_duration_s", mute_duration_s_, 2.0);
