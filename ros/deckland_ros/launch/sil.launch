@@ -9,6 +9,7 @@
   <node pkg="deckland_ros" type="deckland_node" name="deckland_node" output="screen" required="true">
     <param name="config" value="$(arg config)"/>
     <param name="time_origin_s" value="1000"/>
+    <param name="lockstep" value="true"/>
   </node>
   <node pkg="deckland_ros" type="deckland_sim_node" name="deckland_sim_node" output="screen">
     <param name="config" value="$(arg config)"/>

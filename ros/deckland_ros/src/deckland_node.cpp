@@ -8,6 +8,7 @@
 #include <geometry_msgs/TransformStamped.h>
 #include <geometry_msgs/WrenchStamped.h>
 #include <nav_msgs/Path.h>
+#include <ros/callback_queue.h>
 #include <ros/ros.h>
 #include <std_msgs/Bool.h>
 #include <std_srvs/Trigger.h>
@@ -20,22 +21,14 @@
 
 #include "deckland/ros_facade/facade.hpp"
 #include "deckland_msgs/LandingStatus.h"
+#include "deckland_msgs/LockStep.h"
 #include "deckland_msgs/PlannedTrajectory.h"
-#include "deckland_msgs/TrajectoryReference.h"
 #include "node_params.hpp"
 #include "ros_convert.hpp"
-#ifdef DECKLAND_HAVE_MRS_MSGS
-#include <mrs_msgs/TrajectoryReference.h>
-#endif
+#include "trajectory_msg.hpp"
 
 namespace deckland_ros {
 namespace {
-
-#ifdef DECKLAND_HAVE_MRS_MSGS
-using TrajectoryMsg = mrs_msgs::TrajectoryReference;
-#else
-using TrajectoryMsg = deckland_msgs::TrajectoryReference;
-#endif
 
 using Clock = std::chrono::steady_clock;
 
@@ -45,18 +38,26 @@ class DecklandNode {
       : nh_(nh), pnh_(pnh), tb_(read_time_base(pnh)), stack_(read_config(pnh)), updater_(nh, pnh) {
     pnh_.param("auto_start", landing_requested_, false);
     pnh_.param("assume_armed", armed_, false);
+    pnh_.param("lockstep", lockstep_, false);
+    pnh_.param("lockstep_timeout_s", lockstep_timeout_s_, 5.0);
+    // Lock-step: the inputs wait on a queue of their own, which each cycle drains until it has
+    // every message the simulator sent for it (on_timer). Otherwise they are handled as they
+    // arrive, on the global queue.
+    ros::NodeHandle in(nh_);
+    if (lockstep_) in.setCallbackQueue(&inputs_);
     const auto hints = ros::TransportHints().tcpNoDelay();
-    subs_.push_back(nh_.subscribe("uav/odometry", 100, &DecklandNode::on_odometry, this, hints));
-    subs_.push_back(nh_.subscribe("usv/gnss/fix", 20, &DecklandNode::on_fix, this, hints));
+    subs_.push_back(in.subscribe("sim/lockstep", 100, &DecklandNode::on_lockstep, this, hints));
+    subs_.push_back(in.subscribe("uav/odometry", 100, &DecklandNode::on_odometry, this, hints));
+    subs_.push_back(in.subscribe("usv/gnss/fix", 20, &DecklandNode::on_fix, this, hints));
     subs_.push_back(
-        nh_.subscribe("usv/gnss/fix_velocity", 20, &DecklandNode::on_fix_velocity, this, hints));
-    subs_.push_back(nh_.subscribe("usv/imu", 100, &DecklandNode::on_usv_imu, this, hints));
-    subs_.push_back(nh_.subscribe("uav/apriltag/pose", 20, &DecklandNode::on_tag, this, hints));
-    subs_.push_back(nh_.subscribe("uav/uvdar/pose", 20, &DecklandNode::on_uvdar, this, hints));
-    subs_.push_back(nh_.subscribe("uav/range", 100, &DecklandNode::on_range, this, hints));
-    subs_.push_back(nh_.subscribe("uav/imu", 200, &DecklandNode::on_uav_imu, this, hints));
-    subs_.push_back(nh_.subscribe("uav/thrust", 200, &DecklandNode::on_thrust, this, hints));
-    subs_.push_back(nh_.subscribe("uav/armed", 10, &DecklandNode::on_armed, this, hints));
+        in.subscribe("usv/gnss/fix_velocity", 20, &DecklandNode::on_fix_velocity, this, hints));
+    subs_.push_back(in.subscribe("usv/imu", 100, &DecklandNode::on_usv_imu, this, hints));
+    subs_.push_back(in.subscribe("uav/apriltag/pose", 20, &DecklandNode::on_tag, this, hints));
+    subs_.push_back(in.subscribe("uav/uvdar/pose", 20, &DecklandNode::on_uvdar, this, hints));
+    subs_.push_back(in.subscribe("uav/range", 100, &DecklandNode::on_range, this, hints));
+    subs_.push_back(in.subscribe("uav/imu", 200, &DecklandNode::on_uav_imu, this, hints));
+    subs_.push_back(in.subscribe("uav/thrust", 200, &DecklandNode::on_thrust, this, hints));
+    subs_.push_back(in.subscribe("uav/armed", 10, &DecklandNode::on_armed, this, hints));
     trajectory_pub_ = pnh_.advertise<TrajectoryMsg>("trajectory", 10);
     planned_pub_ = pnh_.advertise<deckland_msgs::PlannedTrajectory>("planned_trajectory", 10);
     path_pub_ = pnh_.advertise<nav_msgs::Path>("planned_path", 10);
@@ -114,7 +115,31 @@ class DecklandNode {
   void on_thrust(const geometry_msgs::WrenchStamped& m) {
     note("uav/thrust", stack_.add_thrust(seconds(tb_, m.header.stamp), m.wrench.force.z, now()));
   }
-  void on_armed(const std_msgs::Bool& m) { armed_ = m.data; }
+  void on_armed(const std_msgs::Bool& m) {
+    armed_ = m.data;
+    ++received_;
+  }
+  void on_lockstep(const deckland_msgs::LockStep& m) { lockstep_msg_ = m; }
+
+  /// Lock-step: handles the inputs until the simulator's count for tick t is in.
+  void drain_inputs(const ros::Time& t) {
+    const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(lockstep_timeout_s_);
+    for (;;) {
+      inputs_.callAvailable(ros::WallDuration(0.0002));
+      if (lockstep_msg_.header.stamp == t && received_ >= lockstep_msg_.messages_sent) return;
+      if (lockstep_msg_.header.stamp > t) return;  // the simulator is past this tick
+      if (!ros::ok()) return;
+      if (ros::WallTime::now() > deadline) {
+        ++lockstep_timeouts_;
+        ROS_WARN_THROTTLE(1.0,
+                          "deckland_node: lock-step: the inputs of %.3f s did not arrive (last "
+                          "count %ld at %.3f s, %ld received)",
+                          t.toSec(), static_cast<long>(lockstep_msg_.messages_sent),
+                          lockstep_msg_.header.stamp.toSec(), received_);
+        return;
+      }
+    }
+  }
   bool on_start(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res) {
     landing_requested_ = true;
     res.success = true;
@@ -130,6 +155,7 @@ class DecklandNode {
 
   void on_timer(const ros::TimerEvent&) {
     const ros::Time t_ros = ros::Time::now();
+    if (lockstep_) drain_inputs(t_ros);
     const auto wall0 = Clock::now();
     const df::CycleResult& r = stack_.cycle(seconds(tb_, t_ros), landing_requested_, armed_);
     const double cycle_us = std::chrono::duration<double, std::micro>(Clock::now() - wall0).count();
@@ -268,6 +294,7 @@ class DecklandNode {
       d.add(std::string("messages ") + df::to_string(verdict), counts[static_cast<std::size_t>(v)]);
     }
     d.add("state", last_.state);
+    if (lockstep_) d.add("lock-step timeouts", lockstep_timeouts_);
     d.add("plan status", last_.plan_status);
     if (last_.status != "ok") {
       d.summary(diagnostic_msgs::DiagnosticStatus::WARN, "cycle: " + last_.status);
@@ -288,6 +315,11 @@ class DecklandNode {
   ros::ServiceServer start_srv_, abort_srv_;
   ros::Timer timer_;
   tf2_ros::TransformBroadcaster tf_;
+  ros::CallbackQueue inputs_;
+  bool lockstep_ = false;
+  double lockstep_timeout_s_ = 5.0;
+  deckland_msgs::LockStep lockstep_msg_;
+  long lockstep_timeouts_ = 0;
   bool landing_requested_ = false;
   bool armed_ = false;
   long received_ = 0;

@@ -27,22 +27,14 @@
 
 #include "deckland/ros_facade/facade.hpp"
 #include "deckland_msgs/LandingStatus.h"
+#include "deckland_msgs/LockStep.h"
 #include "deckland_msgs/PlannedTrajectory.h"
-#include "deckland_msgs/TrajectoryReference.h"
 #include "node_params.hpp"
 #include "ros_convert.hpp"
-#ifdef DECKLAND_HAVE_MRS_MSGS
-#include <mrs_msgs/TrajectoryReference.h>
-#endif
+#include "trajectory_msg.hpp"
 
 namespace deckland_ros {
 namespace {
-
-#ifdef DECKLAND_HAVE_MRS_MSGS
-using TrajectoryMsg = mrs_msgs::TrajectoryReference;
-#else
-using TrajectoryMsg = deckland_msgs::TrajectoryReference;
-#endif
 
 double quantile(std::vector<double> v, double q) {
   if (v.empty()) return std::nan("");
@@ -71,7 +63,6 @@ class SimNode {
     pnh_.param("seed", seed, seed);
     seed_ = static_cast<std::uint64_t>(seed);
     host_ = std::make_unique<df::SimHost>(config_, seed_, 0.0);
-    pnh_.param("lockstep_sleep_us", sleep_us_, 1000.0);
     pnh_.param("status_timeout_s", timeout_s_, 10.0);
     pnh_.param<std::string>("mute_on_state", mute_state_, "");
     pnh_.param("mute_duration_s", mute_duration_s_, 2.0);
@@ -91,6 +82,7 @@ class SimNode {
     uav_imu_pub_ = nh_.advertise<sensor_msgs::Imu>("uav/imu", 200);
     thrust_pub_ = nh_.advertise<geometry_msgs::WrenchStamped>("uav/thrust", 200);
     armed_pub_ = nh_.advertise<std_msgs::Bool>("uav/armed", 10, true);
+    lockstep_pub_ = nh_.advertise<deckland_msgs::LockStep>("sim/lockstep", 100);
     truth_uav_pub_ = pnh_.advertise<geometry_msgs::PoseStamped>("truth/uav", 10);
     truth_pad_pub_ = pnh_.advertise<geometry_msgs::PoseStamped>("truth/pad", 10);
     result_pub_ = pnh_.advertise<std_msgs::String>("result", 1, true);
@@ -141,7 +133,7 @@ class SimNode {
     const auto connected = [this] {
       for (const ros::Publisher* p :
            {&clock_pub_, &odom_pub_, &fix_pub_, &vel_pub_, &usv_imu_pub_, &tag_pub_, &uvdar_pub_,
-            &range_pub_, &uav_imu_pub_, &thrust_pub_, &armed_pub_}) {
+            &range_pub_, &uav_imu_pub_, &thrust_pub_, &armed_pub_, &lockstep_pub_}) {
         if (p->getNumSubscribers() == 0) return false;
       }
       return start_.exists() && status_sub_.getNumPublishers() > 0 &&
@@ -152,9 +144,14 @@ class SimNode {
         throw std::runtime_error("deckland_node did not come up");
       ros::WallDuration(0.1).sleep();
     }
-    const double period = 1.0 / host_->cycle_rate_hz();
+    // The boat's history starts here; its first exchange is one mission period later, where
+    // deckland_node's timer, started at this tick, first fires.
     rosgraph_msgs::Clock c;
-    c.clock = stamp(tb_, host_->start_time_s() - period);
+    c.clock = stamp(tb_, host_->start_time_s());
+    deckland_msgs::LockStep ls;  // nothing sent yet: a cycle at this tick need not wait
+    ls.header.stamp = c.clock;
+    lockstep_pub_.publish(ls);
+    ros::WallDuration(0.1).sleep();
     clock_pub_.publish(c);
     ros::WallDuration(1.0).sleep();  // deckland_node starts its timer on the first clock
     queue_.clear();
@@ -175,17 +172,14 @@ class SimNode {
     if (rq.armed != armed_sent_ || cycles_ == 0) {
       armed_pub_.publish(armed);
       armed_sent_ = rq.armed;
+      ++sent_;
     }
-    // The first message of a connection takes longer than the next ones (measured: at t = 0,
-    // when the UAV's sensors start, the clock overtook three of them without this).
-    const int used = (o.uav_odometry.empty() ? 0 : 1) | (o.usv_gnss.empty() ? 0 : 2) |
-                     (o.usv_imu.empty() ? 0 : 4) | (o.apriltag.empty() ? 0 : 8) |
-                     (o.uvdar.empty() ? 0 : 16) | (o.range.empty() ? 0 : 32) |
-                     (o.uav_imu.empty() ? 0 : 64) | (o.thrust.empty() ? 0 : 128) |
-                     (o.usv_gnss_velocity.empty() ? 0 : 256);
-    const bool first_use = (used & ~topics_used_) != 0;
-    topics_used_ |= used;
-    ros::WallDuration(first_use ? 0.05 : sleep_us_ * 1e-6).sleep();
+    // The count of every input so far, then the tick: deckland_node (~lockstep) cycles at
+    // the tick only once it has them all.
+    deckland_msgs::LockStep ls;
+    ls.header.stamp = t;
+    ls.messages_sent = sent_;
+    lockstep_pub_.publish(ls);
     rosgraph_msgs::Clock c;
     c.clock = t;
     clock_pub_.publish(c);
@@ -352,7 +346,7 @@ class SimNode {
   df::TimeBase tb_;
   std::uint64_t seed_ = 1;
   std::unique_ptr<df::SimHost> host_;
-  double sleep_us_ = 300.0, timeout_s_ = 10.0;
+  double timeout_s_ = 10.0;
   std::string mute_state_;
   double mute_duration_s_ = 2.0;
   double mute_start_s_ = std::numeric_limits<double>::quiet_NaN();
@@ -360,8 +354,8 @@ class SimNode {
   rosbag::Bag bag_;
   ros::CallbackQueue queue_;
   ros::Publisher clock_pub_, odom_pub_, fix_pub_, vel_pub_, usv_imu_pub_, tag_pub_, uvdar_pub_,
-      range_pub_, uav_imu_pub_, thrust_pub_, armed_pub_, truth_uav_pub_, truth_pad_pub_,
-      result_pub_;
+      range_pub_, uav_imu_pub_, thrust_pub_, armed_pub_, lockstep_pub_, truth_uav_pub_,
+      truth_pad_pub_, result_pub_;
   ros::Subscriber status_sub_, planned_sub_, deck_sub_, traj_sub_;
   ros::ServiceClient start_;
   deckland_msgs::LandingStatus status_;
@@ -370,7 +364,6 @@ class SimNode {
   bool have_status_ = false, have_planned_ = false, have_deck_ = false;
   bool requested_ = false, armed_sent_ = false;
   long cycles_ = 0, misses_ = 0, sent_ = 0;
-  int topics_used_ = 0;
   std::vector<double> latencies_us_;
 };
 

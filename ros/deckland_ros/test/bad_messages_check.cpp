@@ -2,8 +2,8 @@
 // plays a fixed sequence of bad messages onto deckland_node's inputs (a NaN pose, a wrong
 // frame_id, a stamp from the future, a stamp 10 s old, a zero covariance) and checks that
 // each is refused with its own verdict, counted, and that the node goes on. The simulator
-// mutes every input for 2 s on entering Descent: the mission's fallback must start (Descent ->
-// Tracking on the measurement timeout).
+// mutes every input for 2 s on entering Descent: the mission's fallback must start within that
+// time (Descent -> Tracking).
 #include <geometry_msgs/PoseWithCovarianceStamped.h>
 #include <gtest/gtest.h>
 #include <nav_msgs/Odometry.h>
@@ -22,7 +22,7 @@ struct Watch {
   bool have = false;
   bool descent_seen = false;
   ros::Time descent_entered;
-  std::string fallback_reason;
+  std::string fallback_reason, fallback_to;
   ros::Time fallback_at;
   std::string result;
   std::map<std::string, long> counts() const {
@@ -71,6 +71,7 @@ TEST(RosBadMessages, EachIsRefusedCountedAndTheFallbackStarts) {
         if (s->transitioned && s->transition_from == "descent" && w.fallback_reason.empty() &&
             s->transition_to != "flare") {
           w.fallback_reason = s->transition_reason;
+          w.fallback_to = s->transition_to;
           w.fallback_at = s->header.stamp;
         }
       });
@@ -137,16 +138,25 @@ TEST(RosBadMessages, EachIsRefusedCountedAndTheFallbackStarts) {
   // Every input lost for 2 s in Descent: the fallback (Descent -> Tracking) within that time.
   ASSERT_TRUE(spin_until([&] { return !w.fallback_reason.empty() || !w.result.empty(); }, 240.0));
   ASSERT_TRUE(w.descent_seen);
-  EXPECT_EQ(w.fallback_reason, "measurement_timeout");
+  // Descent's fallback (Fig. 3) is Tracking: on the visual timeout, or earlier when the
+  // prediction runs away from the last odometry (pad_too_far); both are Descent guards.
+  EXPECT_EQ(w.fallback_to, "tracking");
+  EXPECT_TRUE(w.fallback_reason == "measurement_timeout" || w.fallback_reason == "pad_too_far")
+      << w.fallback_reason;
   EXPECT_LE((w.fallback_at - w.descent_entered).toSec(), 2.0);
   // The node goes on: the landing runs to its end and the node still cycles.
   ASSERT_TRUE(spin_until([&] { return !w.result.empty(); }, 240.0));
-  std::printf(
+  char summary[1024];
+  std::snprintf(
+      summary, sizeof summary,
       "bad messages: refused %ld non_finite, %ld wrong_frame, %ld from_future, %ld too_old, "
-      "%ld bad_covariance; fallback '%s' %.2f s after entering descent; result %s\n",
+      "%ld bad_covariance; fallback to %s (%s) %.2f s after entering descent",
       after["non_finite"], after["wrong_frame"], after["from_future"], after["too_old"],
-      after["bad_covariance"], w.fallback_reason.c_str(),
-      (w.fallback_at - w.descent_entered).toSec(), w.result.c_str());
+      after["bad_covariance"], w.fallback_to.c_str(), w.fallback_reason.c_str(),
+      (w.fallback_at - w.descent_entered).toSec());
+  std::printf("%s\n", summary);
+  // In the test's result file too (run_rostest.sh prints it): rostest keeps no stdout.
+  RecordProperty("summary", summary);
 }
 
 }  // namespace

@@ -44,20 +44,22 @@ TEST(RosClosedLoop, LandsWithinTheBoundOfTheInProcessRun) {
       deckland::ros_facade::simulate_in_process(c, static_cast<std::uint64_t>(seed));
 
   const double ros_error = r["position_error_m"].get<double>();
-  std::printf(
-      "seed %d: touchdown error %.4f m through ROS (%s), %.4f m in process (%s); "
-      "input latency p50 %.0f us, p99 %.0f us over %zu messages; lock-step misses %ld\n",
-      seed, ros_error, r["outcome"].get<std::string>().c_str(), local.position_error_m,
-      local.outcome.c_str(), r["input_latency_us_p50"].get<double>(),
-      r["input_latency_us_p99"].get<double>(), r["latency_samples"].get<std::size_t>(),
-      r["lockstep_misses"].get<long>());
+  char summary[1024];
+  std::snprintf(summary, sizeof summary,
+                "seed %d: touchdown error %.4f m through ROS (%s), %.4f m in process (%s); "
+                "input latency p50 %.0f us, p99 %.0f us over %zu messages; lock-step misses %ld",
+                seed, ros_error, r["outcome"].get<std::string>().c_str(), local.position_error_m,
+                local.outcome.c_str(), r["input_latency_us_p50"].get<double>(),
+                r["input_latency_us_p99"].get<double>(), r["latency_samples"].get<std::size_t>(),
+                r["lockstep_misses"].get<long>());
+  std::printf("%s\n", summary);
+  // In the test's result file too (run_rostest.sh prints it): rostest keeps no stdout.
+  RecordProperty("summary", summary);
   EXPECT_TRUE(local.success) << local.outcome;
   EXPECT_TRUE(r["success"].get<bool>()) << r["outcome"];
-  // A miss is a cycle that ran before all the messages sent for it had arrived (they are used
-  // one cycle later). On an idle machine there is one, at t = 0, where the UAV's range finder,
-  // IMU and thrust publish their first messages; under load there are a few more. They are
-  // reported, and bounded through the touchdown below.
-  EXPECT_LE(r["lockstep_misses"].get<long>(), 20);
+  // A miss is a cycle that ran before every message sent for it had arrived; the lock-step
+  // (deckland_msgs/LockStep) rules them out.
+  EXPECT_EQ(r["lockstep_misses"].get<long>(), 0);
   EXPECT_NEAR(ros_error, local.position_error_m, tolerance_m);
 }
 

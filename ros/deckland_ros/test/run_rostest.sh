@@ -30,5 +30,6 @@ else
     rostest deckland_ros "$test_file" "seed:=$s" || status=1
   done
 fi
-grep -rhoE "(seed [0-9]+: touchdown|bad messages:)[^<&]*" "$ROS_HOME/test_results" 2>/dev/null || true
+grep -rhoE 'name="summary" value="[^"]*"' "$ROS_HOME/test_results" 2>/dev/null |
+  sed 's/^name="summary" value="//; s/"$//' || true
 exit $status
