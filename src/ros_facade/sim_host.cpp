@@ -75,7 +75,12 @@ class RemotePort final : public sim::PilotPort {
         shifted(detail::uav_imu_message(c_, s.t_s, s.specific_force_z_mps2), offset_));
     outbox_.thrust.emplace_back(s.t_s + offset_, s.thrust_cmd_n);
   }
-  void advance_estimation(double t_s) override { exchange({t_s + offset_, false, false}); }
+  void advance_estimation(double t_s) override {
+    // The history's last step reaches t = 0, where the first mission cycle follows at once:
+    // its measurements go with that cycle (a ROS clock cannot tick twice at one time).
+    if (t_s >= -1e-9) return;
+    exchange({t_s + offset_, false, false});
+  }
   const onboard::CycleOutput& cycle(const onboard::CycleInput& in) override {
     const CycleResult r = exchange({in.t_s + offset_, in.landing_requested, in.armed});
     take(r);
