@@ -37,8 +37,10 @@ if(DECKLAND_BUILD_TESTS)
                                         --seeds 1 2 3)
   add_test(NAME ros_bad_messages COMMAND bash ${_run} ${DECKLAND_ROS_BUILD_DIR} bad_messages.test)
   add_test(NAME ros_rate COMMAND bash ${_run} ${DECKLAND_ROS_BUILD_DIR} rate.test)
+  add_test(NAME ros_bag COMMAND bash ${PROJECT_SOURCE_DIR}/ros/deckland_ros/test/bag_test.sh
+                                ${DECKLAND_ROS_BUILD_DIR})
   # One ROS master at a time (rostest's own, on its fixed port), and no other test beside
   # them: the lock-step's clock must not overtake the messages on a loaded machine.
-  set_tests_properties(ros_closed_loop ros_bad_messages ros_rate PROPERTIES
+  set_tests_properties(ros_closed_loop ros_bad_messages ros_rate ros_bag PROPERTIES
                        RUN_SERIAL TRUE TIMEOUT 900)
 endif()

@@ -155,12 +155,14 @@ Verdict to_library(const Context& c, const NavSatFix& m, const TwistWithCovarian
   out.p_w_antenna = Eigen::Vector3d(x, y, z);
   out.cov_p_w = cov;
   out.r_b_antenna = c.r_b_antenna;
-  if (velocity != nullptr) {
-    out.has_velocity = true;
-    out.v_w_antenna = vec(velocity->linear);
-    out.cov_v_w = matrix<6>(velocity->covariance).block<3, 3>(0, 0);
-  }
+  if (velocity != nullptr) set_velocity(*velocity, out);
   return Verdict::kAccepted;
+}
+
+void set_velocity(const TwistWithCovariance& velocity, sensing::UsvGnssMeasurement& fix) {
+  fix.has_velocity = true;
+  fix.v_w_antenna = vec(velocity.linear);
+  fix.cov_v_w = matrix<6>(velocity.covariance).block<3, 3>(0, 0);
 }
 
 Verdict to_library(const Context& c, const Imu& m, double now_s, sensing::UsvImuMeasurement& out) {

@@ -41,6 +41,8 @@ Verdict to_library(const Context& c, const Odometry& m, double now_s, sensing::U
 /// `velocity` may be null (a fix without a velocity of its stamp).
 Verdict to_library(const Context& c, const NavSatFix& m, const TwistWithCovariance* velocity,
                    double now_s, sensing::UsvGnssMeasurement& out);
+/// A checked GNSS velocity (check_gnss_velocity) into the fix of its stamp.
+void set_velocity(const TwistWithCovariance& velocity, sensing::UsvGnssMeasurement& fix);
 /// Checks a GNSS velocity message on its own (stamp, frame, finite, covariance).
 Verdict check_gnss_velocity(const Context& c, const TwistWithCovariance& m, double now_s);
 Verdict to_library(const Context& c, const Imu& m, double now_s, sensing::UsvImuMeasurement& out);

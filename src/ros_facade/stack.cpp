@@ -34,10 +34,10 @@ struct Stack::Impl {
   std::vector<sensing::UavOdometry> odometry;
   std::vector<onboard::RangeReturn> ranges;
   std::vector<Imu> uav_imu;
-  std::vector<NavSatFix> fixes;
+  std::vector<sensing::UsvGnssMeasurement> fixes;  ///< converted, without their velocity
   std::vector<TwistWithCovariance> velocities;
   std::vector<sensing::UsvImuMeasurement> usv_imu;
-  std::vector<PoseWithCovariance> tags;
+  std::vector<std::pair<PoseWithCovariance, double>> tags;  ///< with the clock at arrival
   std::vector<sensing::UvdarMeasurement> uvdar;
   /// The newest odometry samples by stamp (the cameras' exposure times look them up) and
   /// the commanded thrust's history (the touchdown samples pair with it).
@@ -112,51 +112,30 @@ struct Stack::Impl {
     for (; ir < ranges.size(); ++ir) count_add(pilot->add(ranges[ir]));
     ranges.clear();
     uav_imu.clear();
-    for (const NavSatFix& f : fixes) {
-      const TwistWithCovariance* vel = nullptr;
+    for (sensing::UsvGnssMeasurement& m : fixes) {
       for (const TwistWithCovariance& v : velocities) {
-        if (std::abs(v.header.stamp_s - f.header.stamp_s) < 1e-6) vel = &v;
+        if (std::abs(v.header.stamp_s - m.t_meas) < 1e-6) detail::set_velocity(v, m);
       }
-      sensing::UsvGnssMeasurement m;
-      // Checked at arrival; converted here with the velocity of its stamp.
-      detail::to_library(context, f, vel, f.header.stamp_s, m);
-      m.t_arrival = arrival(f.header.stamp_s);
       count_add(pilot->add(m));
     }
     fixes.clear();
     velocities.clear();
     for (const sensing::UsvImuMeasurement& m : usv_imu) count_add(pilot->add(m));
     usv_imu.clear();
-    for (const PoseWithCovariance& p : tags) {
+    for (const auto& [p, now] : tags) {
       const sensing::UavOdometry* odom = odometry_at(p.header.stamp_s);
-      if (odom == nullptr) {
-        count(Verdict::kNoOdometry);
-        continue;
-      }
       sensing::AprilTagMeasurement m;
-      if (count_verdict_only(detail::to_library(context, p, *odom, p.header.stamp_s, m))) {
-        m.t_arrival = arrival(p.header.stamp_s);
+      const Verdict v =
+          odom != nullptr ? detail::to_library(context, p, *odom, now, m) : Verdict::kNoOdometry;
+      if (v == Verdict::kAccepted) {
         count_add(pilot->add(m));
+      } else {
+        count(v);
       }
     }
     tags.clear();
     for (const sensing::UvdarMeasurement& m : uvdar) count_add(pilot->add(m));
     uvdar.clear();
-    arrivals.clear();
-  }
-  /// True for kAccepted; counts any other verdict.
-  bool count_verdict_only(Verdict v) {
-    if (v == Verdict::kAccepted) return true;
-    count(v);
-    return false;
-  }
-  /// The node's clock at the arrival of the message with this stamp (GNSS, tags).
-  std::vector<std::pair<double, double>> arrivals;
-  double arrival(double stamp) const {
-    for (const auto& [s, now] : arrivals) {
-      if (s == stamp) return now;
-    }
-    return stamp;
   }
 };
 
@@ -173,10 +152,7 @@ Verdict Stack::add_uav_odometry(const Odometry& m, double now_s) {
 Verdict Stack::add_usv_gnss(const NavSatFix& m, double now_s) {
   sensing::UsvGnssMeasurement g;
   const Verdict v = impl_->count(detail::to_library(impl_->context, m, nullptr, now_s, g));
-  if (v == Verdict::kAccepted) {
-    impl_->fixes.push_back(m);
-    impl_->arrivals.emplace_back(m.header.stamp_s, now_s);
-  }
+  if (v == Verdict::kAccepted) impl_->fixes.push_back(g);
   return v;
 }
 
@@ -195,10 +171,7 @@ Verdict Stack::add_usv_imu(const Imu& m, double now_s) {
 
 Verdict Stack::add_apriltag(const PoseWithCovariance& m, double now_s) {
   const Verdict v = impl_->count(detail::check_apriltag(impl_->context, m, now_s));
-  if (v == Verdict::kAccepted) {
-    impl_->tags.push_back(m);
-    impl_->arrivals.emplace_back(m.header.stamp_s, now_s);
-  }
+  if (v == Verdict::kAccepted) impl_->tags.emplace_back(m, now_s);
   return v;
 }
 
