@@ -284,9 +284,10 @@ Odometry to_message(const Context& c, const sensing::UavOdometry& m) {
   o.linear_velocity = vec(Eigen::Vector3d(m.R_w_c.transpose() * m.v_w_c));
   o.angular_velocity = vec(m.omega_c);
   const Eigen::Matrix3d cov_v_b = m.R_w_c.transpose() * m.cov_v_w * m.R_w_c;
-  // The body rate's variance is the gyro's, which the odometry does not report: a small
-  // positive value (the filtered gyro's white noise, UavOdometryParams).
-  o.twist_covariance = block_cov(cov_v_b, Eigen::Matrix3d::Identity() * 2.5e-5);
+  // The body rate's variance: the filtered gyro's white noise (UavOdometryParams), which the
+  // library's odometry does not carry.
+  const double r2 = c.odometry_white_rate_radps * c.odometry_white_rate_radps;
+  o.twist_covariance = block_cov(cov_v_b, Eigen::Matrix3d::Identity() * r2);
   return o;
 }
 

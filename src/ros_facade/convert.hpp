@@ -30,6 +30,9 @@ struct Context {
   /// The odometry's white position noise (UavOdometryParams::sigma_pos_white_m): the part of
   /// its covariance not common to the pad it places in its own frame [m].
   double odometry_white_position_m = 0.02;
+  /// The odometry's body-rate noise (UavOdometryParams::sigma_rate_white_radps), which its
+  /// message's twist covariance carries [rad/s].
+  double odometry_white_rate_radps = 0.005;
   sensing::CameraMount apriltag_mount{};
 };
 

@@ -81,6 +81,7 @@ Context context(const Config& config, const sim::Scenario& s) {
   Context c(config);
   c.r_b_antenna = s.usv_gnss.r_b_antenna;
   c.odometry_white_position_m = s.uav_odometry.sigma_pos_white_m;
+  c.odometry_white_rate_radps = s.uav_odometry.sigma_rate_white_radps;
   c.apriltag_mount = s.apriltag.mount;
   return c;
 }

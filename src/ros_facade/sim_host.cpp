@@ -45,7 +45,7 @@ class RemotePort final : public sim::PilotPort {
         exchange_(exchange),
         range_min_m_(s.range_finder.min_range_m),
         range_max_m_(s.range_finder.max_range_m),
-        profile_(sim::make_pilot(s)->landing_profile()) {}
+        profile_(sim::flown_landing_profile(s)) {}
 
   void add(const sensing::UavOdometry& m) override {
     if (m.valid) outbox_.uav_odometry.push_back(shifted(detail::to_message(c_, m), offset_));

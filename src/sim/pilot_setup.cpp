@@ -73,6 +73,11 @@ onboard::NePilotParams ne_pilot_params(const Scenario& s) {
   return n;
 }
 
+mission::LandingProfile flown_landing_profile(const Scenario& s) {
+  const onboard::PilotParams p = pilot_params(s);
+  return s.method == Method::kMpcNe ? onboard::NePilot::adapted(p).landing : p.landing;
+}
+
 std::unique_ptr<onboard::Pilot> make_pilot(const Scenario& s) {
   switch (s.method) {
     case Method::kMpcFaa:

@@ -87,8 +87,6 @@ class LocalPilotPort final : public PilotPort {
   }
   onboard::PilotCounters counters() const override { return pilot_->counters(); }
 
-  const onboard::Pilot& pilot() const { return *pilot_; }
-
  private:
   std::unique_ptr<onboard::Pilot> pilot_;
 };

@@ -23,6 +23,10 @@ onboard::FaaPilotParams faa_pilot_params(const Scenario& s);
 /// The MPC-NE baseline.
 onboard::NePilotParams ne_pilot_params(const Scenario& s);
 
+/// The landing profile s.method flies (MPC-NE its own flare height, NePilot::adapted),
+/// without making the pilot.
+mission::LandingProfile flown_landing_profile(const Scenario& s);
+
 /// The pilot of s.method. @throws std::invalid_argument for invalid parameters.
 std::unique_ptr<onboard::Pilot> make_pilot(const Scenario& s);
 

@@ -163,13 +163,13 @@ class DecklandNode {
     // Inputs of a stack that does not plan (Idle before the landing, Landed) wait for no
     // trajectory: they are not a latency.
     if (!r.new_plan && r.plan_status == "not_planning") arrivals_.clear();
-    if (r.new_plan) publish_plan(t_ros, r);
+    if (r.new_plan) publish_plan(r);
     if (!r.deck_prediction.empty()) publish_deck(t_ros, r);
     publish_status(t_ros, r, cycle_us);
     updater_.update();
   }
 
-  void publish_plan(const ros::Time& t, const df::CycleResult& r) {
+  void publish_plan(const df::CycleResult& r) {
     const std::string& world = stack_.frames().world;
     TrajectoryMsg traj;
     traj.header.stamp = stamp(tb_, r.plan.front().t_s);
@@ -212,7 +212,6 @@ class DecklandNode {
       latencies_us_.push_back(std::chrono::duration<double, std::micro>(now - a).count());
     }
     arrivals_.clear();
-    (void)t;
   }
 
   void publish_deck(const ros::Time& t, const df::CycleResult& r) {

@@ -197,7 +197,7 @@ class SimNode {
       ROS_WARN("deckland_sim_node: all inputs muted for %.1f s from %s", mute_duration_s_,
                mute_state_.c_str());
     }
-    return result(t);
+    return result();
   }
 
   void publish(const df::Outbox& o) {
@@ -268,7 +268,7 @@ class SimNode {
   }
 
   /// The status, plan and prediction of cycle t as the facade's CycleResult.
-  df::CycleResult result(const ros::Time& t) {
+  df::CycleResult result() const {
     df::CycleResult r;
     const deckland_msgs::LandingStatus& s = status_;
     r.status = s.cycle_status;
@@ -315,7 +315,6 @@ class SimNode {
     r.t_last_visual_s = r.t_last_link_s = std::nan("");
     r.plans = s.plans;
     r.plan_fallbacks = s.plan_fallbacks;
-    (void)t;
     return r;
   }
 
