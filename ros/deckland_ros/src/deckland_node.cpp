@@ -16,6 +16,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <memory>
 #include <string>
 
@@ -337,6 +338,7 @@ int main(int argc, char** argv) {
     ros::spin();
   } catch (const std::exception& e) {
     ROS_FATAL("deckland_node: %s", e.what());
+    std::fprintf(stderr, "deckland_node: error: %s\n", e.what());  // also before rosout is up
     return 2;
   }
   return 0;

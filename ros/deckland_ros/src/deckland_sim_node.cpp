@@ -377,6 +377,7 @@ int main(int argc, char** argv) {
     node.run();
   } catch (const std::exception& e) {
     ROS_FATAL("deckland_sim_node: %s", e.what());
+    std::fprintf(stderr, "deckland_sim_node: error: %s\n", e.what());  // also before rosout is up
     return 2;
   }
   bool stay = true;
