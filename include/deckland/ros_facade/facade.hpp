@@ -132,7 +132,10 @@ DECKLAND_ROS_API Quat quaternion_from_euler(const Vec3& euler);
 /// ZYX Euler angles [roll, pitch, yaw] of a quaternion (math::euler_from_rotation).
 DECKLAND_ROS_API Vec3 euler_from_quaternion(const Quat& q);
 
-/// What the facade did with a message (the node counts each and warns, throttled).
+/// What the facade did with a message (the node counts each and warns, throttled). Two
+/// stages: at arrival a message is kAccepted or refused by one of the checks; at the next
+/// cycle an accepted one may still count as kUnused (the method has no use for it) or
+/// kRejected (the estimator refused it), so those two are part of the kAccepted count.
 enum class Verdict : std::uint8_t {
   kAccepted,
   kUnused,         ///< this method does not use it (MPC-NE: GNSS, IMU, UVDAR)
