@@ -24,6 +24,8 @@ std::string_view to_string(Outcome o) {
       return "aborted";
     case Outcome::kDiverged:
       return "diverged";
+    case Outcome::kSafeAbort:
+      return "safe_abort";
   }
   return "unknown";
 }

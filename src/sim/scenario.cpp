@@ -155,6 +155,13 @@ void Scenario::validate() const {
           "settle_after_landed_s", "a time >= 0", settle_after_landed_s);
   require(std::isfinite(max_after_contact_s) && max_after_contact_s >= 0.0, "max_after_contact_s",
           "a time >= 0", max_after_contact_s);
+  require(std::isfinite(abort_hold_s) && abort_hold_s >= 0.0, "abort_hold_s", "a time >= 0",
+          abort_hold_s);
+  require(faults.size() <= static_cast<std::size_t>(kMaxFaults), "faults",
+          "at most " + std::to_string(kMaxFaults) + " faults", static_cast<double>(faults.size()));
+  for (std::size_t i = 0; i < faults.size(); ++i) {
+    faults[i].validate("Scenario.faults[" + std::to_string(i) + "]");
+  }
   require(std::isfinite(uav_start.distance_m) && uav_start.distance_m >= 0.0,
           "uav_start.distance_m", "a distance >= 0", uav_start.distance_m);
   require(std::isfinite(uav_start.bearing_rad), "uav_start.bearing_rad", "a finite angle",

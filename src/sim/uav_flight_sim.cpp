@@ -129,7 +129,7 @@ void UavFlightSim::derivative(const StateVector& x, const ContactSurfaces& surfa
   Eigen::Vector3d tau = Eigen::Vector3d::Zero();
   double thrust = 0.0;
   for (int i = 0; i < 4; ++i) {
-    const double f = u.k_thrust * rotor[i] * std::abs(rotor[i]);
+    const double f = thrust_scale_[i] * u.k_thrust * rotor[i] * std::abs(rotor[i]);
     thrust += f;
     tau.x() += kRoll[i] * d * f;
     tau.y() += kPitch[i] * d * f;
@@ -137,7 +137,7 @@ void UavFlightSim::derivative(const StateVector& x, const ContactSurfaces& surfa
   }
   Eigen::Vector3d force_w = R.col(2) * thrust;
   // Quadratic air drag on the airspeed.
-  const Eigen::Vector3d v_air = v - wind_.velocity_w();
+  const Eigen::Vector3d v_air = v - wind_w();
   force_w -= u.drag_quadratic * v_air.norm() * v_air;
   // Landing feet.
   Eigen::Vector3d contact_force_w = Eigen::Vector3d::Zero();

@@ -71,6 +71,7 @@ World::Impl::Impl(const Scenario& s, std::uint64_t sd, std::unique_ptr<PilotPort
       usv_gnss(s.usv_gnss, stream_seed(sd, kUsvGnss), -s.usv_history_s),
       usv_imu(s.usv_imu, stream_seed(sd, kUsvImu), -s.usv_history_s),
       link(s.link, stream_seed(sd, kLink), -s.usv_history_s),
+      faults(s.faults, stream_seed(sd, kFaults)),
       odom_model(s.uav_odometry, stream_seed(sd, kOdometry), 0.0),
       tag(s.apriltag, stream_seed(sd, kAprilTag), 0.0),
       uvdar(s.uvdar, stream_seed(sd, kUvdar), 0.0),
@@ -83,6 +84,7 @@ World::Impl::Impl(const Scenario& s, std::uint64_t sd, std::unique_ptr<PilotPort
   result.seed = sd;
   result.landing_profile = pilot->landing_profile();
   result.events.reserve(mission::EventLog::kCapacity);
+  result.aborts.reserve(mission::EventLog::kCapacity);
   start_boat();
   run_history();
   start_uav();
@@ -108,8 +110,27 @@ void World::Impl::step_boat() {
   const double tb = boat.time();
   pad_track.advance(tb, boat.pad_state());
   const sensing::BodyTruth truth = usv_body_truth(boat, sc.usv.gravity_mps2);
-  if (const auto m = usv_gnss.step(tb, truth)) sensing::send(link, gnss_q, *m);
-  if (const auto m = usv_imu.step(tb, truth)) sensing::send(link, imu_q, *m);
+  if (auto m = usv_gnss.step(tb, truth)) {
+    if (faults.apply(*m)) {
+      send_boat(gnss_q, *m);
+    } else {
+      ++fault_dropped;
+    }
+  }
+  if (auto m = usv_imu.step(tb, truth)) {
+    if (faults.apply(*m)) {
+      send_boat(imu_q, *m);
+    } else {
+      ++fault_dropped;
+    }
+  }
+  if (const std::optional<double> turn = faults.boat_turn_due(tb)) {
+    // The boat's crew (or its mission) turns it: heading hold, thrusters on, at the mission's
+    // speed (a drifting boat turns on the spot).
+    const double yaw = math::euler_from_rotation(boat.state().R_w_b()).z();
+    const double speed = sc.boat.mode == BoatMode::kDrift ? 0.0 : sc.boat.speed_mps;
+    autopilot.hold_heading(yaw + *turn, speed);
+  }
 }
 
 math::EulerState World::Impl::pad_truth_at(double tq) const {
@@ -160,6 +181,7 @@ void World::Impl::start_uav() {
 void World::Impl::after_physics(TraceSink* sink) {
   boat_ahead_of(t);
   if (finished) return;
+  if (!faults.empty()) faults.update(t, pilot->state());
   update_surfaces(t);
   if (k > 0) check_contact();
   if (finished) return;
@@ -169,7 +191,7 @@ void World::Impl::after_physics(TraceSink* sink) {
   control_step();
   if (sink && k % n_trace == 0) trace(*sink);
   if (t >= t_end_limit - 1e-9) {
-    if (!deck_contact_done) result.outcome = Outcome::kTimeLimit;
+    if (!deck_contact_done) result.outcome = outcome_without_contact();
     finish();
   }
 }
@@ -178,6 +200,7 @@ bool World::Impl::step(TraceSink* sink) {
   if (finished) return false;
   // The deck moves during the step: take it at mid-step.
   update_surfaces(t + 0.5 * dt);
+  if (!faults.empty()) uav.set_disturbance(faults.step_wind(t, dt), faults.rotor_thrust_scale(t));
   const FlightStepStatus fs = uav.step(rotor_cmd, surfaces);
   ++k;
   t = static_cast<double>(k) * dt;

@@ -25,6 +25,7 @@
 #include "deckland/sensing/usv_sensors.hpp"
 #include "deckland/sensing/uvdar.hpp"
 #include "deckland/sim/boat_run.hpp"
+#include "deckland/sim/faults.hpp"
 #include "deckland/sim/pilot_port.hpp"
 #include "deckland/sim/uav_flight_sim.hpp"
 #include "deckland/sim/uav_sensors.hpp"
@@ -57,6 +58,9 @@ struct World::Impl {
   sensing::RadioLink link;
   sensing::DelayQueue<sensing::UsvGnssMeasurement, 64> gnss_q;
   sensing::DelayQueue<sensing::UsvImuMeasurement, 256> imu_q;
+
+  /// The scenario's injected faults (none: every hook is a no-op).
+  FaultInjector faults;
 
   // --- UAV sensors --------------------------------------------------------------------------
   sensing::UavOdometryModel odom_model;
@@ -93,6 +97,8 @@ struct World::Impl {
   bool deck_contact_done = false;
   bool hull_touched = false;
   bool water_touched = false;
+  bool aborted = false;  ///< the state machine is in Aborted: the safe hold is being checked
+  long fault_dropped = 0;
   RunResult result;
   TraceRow row{};
   double solve_us_pending = kNaN;  ///< solve time of a plan not yet in a trace row [us]
@@ -115,6 +121,27 @@ struct World::Impl {
   /// The boat's history before t = 0: boat, sensors, link, estimator.
   void run_history();
   void start_uav();
+  /// A boat measurement over the radio into its queue, through the injected link faults
+  /// (an outage loses it, a latency spike delays it; delivery stays in order).
+  template <class M, std::size_t N>
+  void send_boat(sensing::DelayQueue<M, N>& queue, M m) {
+    if (!m.valid) return;
+    if (faults.link_down(m.t_arrival)) {
+      ++fault_dropped;
+      return;
+    }
+    const double extra_s = faults.extra_latency_s(m.t_arrival);
+    if (extra_s == 0.0) {
+      sensing::send(link, queue, m);
+      return;
+    }
+    const std::optional<double> arrival = link.transmit(m.t_arrival);
+    if (!arrival) return;
+    m.t_arrival = *arrival + extra_s;
+    queue.push(m);
+  }
+  /// The end of the run at its time limit or hold end: the outcome without a deck contact.
+  Outcome outcome_without_contact() const;
   /// Delivers every boat and visual measurement that has arrived by t_now to the pilot.
   void feed_pilot(double t_now);
   /// True if a point r_p in the pad frame lies over the pad rectangle shrunk by margin_m.

@@ -92,6 +92,13 @@ void World::Impl::compute_metrics(const UavBodyState& s, double tc) {
   }
 }
 
+Outcome World::Impl::outcome_without_contact() const {
+  if (!aborted) return Outcome::kTimeLimit;
+  // The hold is safe when nothing was touched (a contact ends the run before this) and the
+  // UAV is above the minimum altitude at its end (ground truth).
+  return uav.state().p_w.z() >= sc.mission.min_altitude_m ? Outcome::kSafeAbort : Outcome::kAborted;
+}
+
 void World::Impl::diverged() {
   if (!deck_contact_done) result.outcome = Outcome::kDiverged;
   finish();
@@ -111,6 +118,8 @@ void World::Impl::finish() {
   static_cast<onboard::PilotCounters&>(c) = pilot->counters();
   c.link_sent = static_cast<long>(link.sent());
   c.link_lost = static_cast<long>(link.lost());
+  c.fault_dropped = fault_dropped;
+  result.faults = faults.records();
   c.queue_overflows =
       static_cast<long>(gnss_q.overflows() + imu_q.overflows() + odom_q.overflows() +
                         tag_q.overflows() + uvdar_q.overflows());

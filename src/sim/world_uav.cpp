@@ -32,7 +32,8 @@ math::EulerState World::Impl::uav_truth_state() const {
 
 void World::Impl::sample_uav_sensors() {
   const sensing::BodyTruth truth = uav_truth();
-  if (const auto m = odom_model.step(t, truth)) {
+  if (auto m = odom_model.step(t, truth)) {
+    faults.apply(*m);  // an odometry jump moves everything the UAV composes with it
     if (m->valid) odom_sampled = *m;
     odom_q.push(*m);
   }
@@ -40,11 +41,19 @@ void World::Impl::sample_uav_sensors() {
   sensing::PoseTruth pad_pose;
   pad_pose.p_w = pad.p_w;
   pad_pose.R_w_x = math::rotation_from_euler(pad.euler);
-  if (const auto m = tag.step(t, truth, pad_pose, odom_sampled)) {
-    if (m->valid) tag_q.push(*m);
+  if (auto m = tag.step(t, truth, pad_pose, odom_sampled); m && m->valid) {
+    if (faults.apply(*m)) {
+      tag_q.push(*m);
+    } else {
+      ++fault_dropped;
+    }
   }
-  if (const auto m = uvdar.step(t, truth, pad_pose, odom_sampled)) {
-    if (m->valid) uvdar_q.push(*m);
+  if (auto m = uvdar.step(t, truth, pad_pose, odom_sampled); m && m->valid) {
+    if (faults.apply(*m)) {
+      uvdar_q.push(*m);
+    } else {
+      ++fault_dropped;
+    }
   }
   while (const auto m = odom_q.pop(t)) {
     pilot->add(*m);
@@ -87,8 +96,14 @@ void World::Impl::mission_cycle(TraceSink* sink) {
 }
 
 void World::Impl::on_transition(const mission::MissionEvent& e) {
-  if (result.events.size() < result.events.capacity()) {
-    result.events.push_back(EventRecord{e.t_s, e.from, e.to, e.reason});
+  const EventRecord rec{e.t_s, e.from, e.to, e.reason};
+  if (result.events.size() < result.events.capacity()) result.events.push_back(rec);
+  const bool fallback = mission::phase_of(e.from) == mission::Phase::kLanding &&
+                        e.from != mission::State::kLanded &&
+                        (e.to == mission::State::kTracking || e.to == mission::State::kClimb);
+  if ((fallback || e.to == mission::State::kAborted) &&
+      result.aborts.size() < result.aborts.capacity()) {
+    result.aborts.push_back(AbortRecord{rec, faults.active(e.t_s)});
   }
   if (e.to == mission::State::kDescent) t_last_descent = e.t_s;
   if (e.to == mission::State::kLanded) {
@@ -96,8 +111,10 @@ void World::Impl::on_transition(const mission::MissionEvent& e) {
     t_end_limit = std::min(t_end_limit, e.t_s + sc.settle_after_landed_s);
   }
   if (e.to == mission::State::kAborted) {
-    if (!deck_contact_done) result.outcome = Outcome::kAborted;
-    finish();
+    // The pilot holds (onboard::Pilot::hold): the run goes on to check that it is safe.
+    aborted = true;
+    result.aborted_time_s = e.t_s;
+    t_end_limit = std::min(t_end_limit, e.t_s + sc.abort_hold_s);
   }
 }
 

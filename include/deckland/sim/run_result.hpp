@@ -18,6 +18,7 @@
 #include "deckland/mpc/landing_mpc.hpp"
 #include "deckland/onboard/pilot.hpp"
 #include "deckland/planner/trajectory_generator.hpp"
+#include "deckland/sim/faults.hpp"
 
 namespace deckland::sim {
 
@@ -57,11 +58,14 @@ enum class Outcome : std::uint8_t {
   kRollError,      ///< |roll error| above the limit
   kPitchError,     ///< |pitch error| above the limit
   kTimeLimit,      ///< no touchdown within the time limit
-  kAborted,        ///< the state machine gave up (Aborted)
+  kAborted,        ///< the state machine gave up (Aborted) and the hold was not safe
   kDiverged,       ///< a simulator state became non-finite
+  /// The state machine gave up (Aborted) and the UAV held safely: no contact through
+  /// Scenario::abort_hold_s, above the minimum altitude at its end. Not a success.
+  kSafeAbort,
 };
 /// "success", "water_contact", "hull_contact", "outside_pad", "impact_too_fast",
-/// "roll_error", "pitch_error", "time_limit", "aborted", "diverged".
+/// "roll_error", "pitch_error", "time_limit", "aborted", "diverged", "safe_abort".
 std::string_view to_string(Outcome o);
 
 /// A state-machine transition.
@@ -72,11 +76,19 @@ struct EventRecord {
   mission::Reason reason = mission::Reason::kUavReady;
 };
 
+/// An aborted landing (a LANDING -> FOLLOW/Climb fallback) or the mission's end in Aborted,
+/// with the injected faults active then (run.json "aborts").
+struct AbortRecord {
+  EventRecord event{};
+  FaultMask active_faults = 0;  ///< bit i: Scenario::faults[i]
+};
+
 /// Counters over the run: the on-board stack's (onboard::PilotCounters) and the world's.
 struct RunCounters : onboard::PilotCounters {
   long link_sent = 0;
   long link_lost = 0;
   long queue_overflows = 0;
+  long fault_dropped = 0;  ///< measurements and packets an injected fault removed
 };
 
 struct RunResult {
@@ -85,6 +97,9 @@ struct RunResult {
   Outcome outcome = Outcome::kTimeLimit;
   LandingMetrics metrics{};
   std::vector<EventRecord> events;  ///< every mission transition, in order
+  std::vector<AbortRecord> aborts;  ///< every aborted landing and the Aborted end, in order
+  std::vector<FaultRecord> faults;  ///< the scenario's faults, when each started
+  double aborted_time_s = kNaN;     ///< the state machine's Aborted [s]
   RunCounters counters{};
   mission::State final_state = mission::State::kIdle;
   double end_time_s = 0.0;             ///< simulated time at the end [s]

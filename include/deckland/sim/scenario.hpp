@@ -19,6 +19,7 @@
 #include <limits>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "deckland/baseline/mpc_ne_deck_estimator.hpp"
 #include "deckland/baseline/mpc_ne_planner.hpp"
@@ -37,6 +38,7 @@
 #include "deckland/sensing/uav_odometry.hpp"
 #include "deckland/sensing/usv_sensors.hpp"
 #include "deckland/sensing/uvdar.hpp"
+#include "deckland/sim/faults.hpp"
 #include "deckland/sim/uav_flight_sim.hpp"
 #include "deckland/sim/uav_sensors.hpp"
 #include "deckland/uav/uav_params.hpp"
@@ -235,6 +237,15 @@ struct Scenario {
   /// at the first contact anyway.
   double max_after_contact_s = 3.0;
   SuccessCriteria success{};
+
+  /// Injected faults (faults.hpp; none by default: the paper's runs have none).
+  std::vector<FaultSpec> faults;
+  /// After the state machine gives up (Aborted), the pilot holds at a safe height
+  /// (onboard::Pilot) and the run goes on this long to check that the hold is safe: no
+  /// contact, above the minimum altitude at the end (Outcome::kSafeAbort) [s]. 10 s: the
+  /// climb from a deck-level abort to min_altitude_m + climb_margin_m (5 m at 1 m/s) and 5 s
+  /// of hover.
+  double abort_hold_s = 10.0;
 
   /// @throws std::invalid_argument naming the first invalid field (world-level fields;
   /// the module structs are checked by their constructors when the world is built), and

@@ -97,7 +97,15 @@ class UavFlightSim {
   /// True specific force (non-gravitational acceleration) in C at the end of the
   /// last step [m/s^2]: zero in free fall, (0, 0, g) in hover.
   const Eigen::Vector3d& specific_force_b() const { return specific_force_b_; }
-  Eigen::Vector3d wind_w() const { return wind_.velocity_w(); }
+  /// The scenario's wind plus the extra wind of set_disturbance() [m/s].
+  Eigen::Vector3d wind_w() const { return wind_.velocity_w() + extra_wind_w_; }
+  /// Injected faults (faults.hpp): an extra wind in W [m/s], added to the scenario's, and each
+  /// rotor's thrust factor (a damaged propeller: its thrust and its drag torque scale
+  /// together) [-]. Both hold until changed; the defaults are zero and ones.
+  void set_disturbance(const Eigen::Vector3d& extra_wind_w, const Eigen::Vector4d& thrust_scale) {
+    extra_wind_w_ = extra_wind_w;
+    thrust_scale_ = thrust_scale;
+  }
   /// Landing feet in W at the current state.
   std::array<Eigen::Vector3d, 4> foot_positions_w() const;
   /// Kinetic + gravitational + contact-spring energy [J] (rotor energy excluded).
@@ -119,6 +127,8 @@ class UavFlightSim {
   std::array<Eigen::Vector3d, 4> feet_c_{};
   double hover_omega_ = 0.0;
   UavWind wind_;
+  Eigen::Vector3d extra_wind_w_ = Eigen::Vector3d::Zero();
+  Eigen::Vector4d thrust_scale_ = Eigen::Vector4d::Ones();
   std::uint64_t seed_ = 0;
   double t_s_ = 0.0;
   UavBodyState state_{};

@@ -62,6 +62,7 @@ enum Stream : std::uint64_t {
   kUavImu,
   kRangeFinder,
   kFlight,
+  kFaults,        ///< the injected faults' random parts (faults.hpp)
   kWander = 101,  ///< `deckland estimate`'s UAV wander
 };
 
