@@ -42,6 +42,8 @@ void MissionParams::validate(const LandingProfile& profile) const {
   positive(visual_acquire_timeout_s, "visual_acquire_timeout_s");
   at_least(follow_visual_timeout_s, visual_acquire_timeout_s, "follow_visual_timeout_s",
            "visual_acquire_timeout_s");
+  positive(usv_search_radius_m, "usv_search_radius_m");
+  positive(usv_search_timeout_s, "usv_search_timeout_s");
   positive(stable_radius_m, "stable_radius_m");
   at_least(stable_exit_radius_m, stable_radius_m, "stable_exit_radius_m", "stable_radius_m");
   positive(stable_height_tolerance_m, "stable_height_tolerance_m");

@@ -88,6 +88,8 @@ std::string_view to_string(Reason r) {
       return "safe_altitude_regained";
     case Reason::kMissionTimeout:
       return "mission_timeout";
+    case Reason::kUsvNotFound:
+      return "usv_not_found";
     case Reason::kTooManyAbortedLandings:
       return "too_many_aborted_landings";
   }

@@ -51,7 +51,7 @@ void MissionStateMachine::reset() {
   t_mission_start_ = detail::kNaN;
   aborted_landings_ = 0;
   stable_since_ = not_stable_since_ = landing_ok_since_ = landing_fail_since_ = pad_miss_since_ =
-      detail::kNaN;
+      search_since_ = detail::kNaN;
   guards_ = GuardStatus{};
   log_.clear();
 }
@@ -149,6 +149,10 @@ bool MissionStateMachine::evaluate_transition(const MissionInput& in, Target& ta
 
     case State::kApproach:
       if (g.usv_visible) return go(State::kTracking, Reason::kUsvVisible);
+      if (held(d < p.usv_search_radius_m, t, p.usv_search_timeout_s, search_since_) &&
+          !fresh(t, in.t_last_visual_s, p.usv_search_timeout_s)) {
+        return go(State::kAborted, Reason::kUsvNotFound);
+      }
       if (!(std::abs(z - profile_.approach_altitude_m) <= p.altitude_exit_tolerance_m)) {
         return g.uav_ready ? go(State::kGetAltitude, Reason::kAltitudeLost)
                            : go(State::kIdle, Reason::kUavNotReady);
@@ -270,7 +274,7 @@ MissionOutput MissionStateMachine::update(const MissionInput& in) {
   state_ = target.to;
   t_state_entry_ = in.t_s;
   stable_since_ = not_stable_since_ = landing_ok_since_ = landing_fail_since_ = pad_miss_since_ =
-      detail::kNaN;
+      search_since_ = detail::kNaN;
 
   out.state = state_;
   out.phase = phase_of(state_);

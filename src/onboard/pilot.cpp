@@ -221,6 +221,11 @@ const CycleOutput& Pilot::cycle(const CycleInput& in) {
     out_.plan = plan_summary();
     return out_;
   }
+  if (out_.state == mission::State::kAborted) {
+    hold(t, x, mo.transitioned || std::isnan(hold_t0_));
+    out_.plan = plan_summary();
+    return out_;
+  }
   planner::UavPlanState ps;
   ps.t_s = t;
   ps.x = x;
@@ -259,6 +264,37 @@ bool Pilot::hand_over(const PlanStep& step) {
     last_plan_ = *step.trajectory;
   }
   return true;
+}
+
+void Pilot::hold(double t_s, const math::EulerState& x, bool entered) {
+  const mission::MissionParams& m = params_.mission;
+  if (entered) {
+    hold_t0_ = t_s;
+    hold_start_w_ = x.p_w;
+    hold_z_ = std::max(x.p_w.z(), m.min_altitude_m + m.climb_margin_m);
+    hold_heading_ = x.euler.z();
+  } else if ((cycles_ - 1) % n_slow_prediction_ != 0) {
+    return;
+  }
+  const double v_climb = params_.planner.climb_speed_mps;
+  hold_.size = mpc::kHorizon;
+  for (int k = 0; k < mpc::kHorizon; ++k) {
+    mpc::TrajectorySample& s = hold_.samples[static_cast<std::size_t>(k)];
+    s = mpc::TrajectorySample{};
+    s.t = t_s + k * mpc::kStepS;
+    const double climbed = hold_start_w_.z() + v_climb * (s.t - hold_t0_);
+    const bool climbing = climbed < hold_z_;
+    s.p_w = Eigen::Vector3d(hold_start_w_.x(), hold_start_w_.y(), climbing ? climbed : hold_z_);
+    s.v_w = Eigen::Vector3d(0.0, 0.0, climbing ? v_climb : 0.0);
+    s.euler = Eigen::Vector3d(0.0, 0.0, hold_heading_);
+    s.heading = hold_heading_;
+  }
+  if (tracker_.set_trajectory(hold_) != control::TrajectoryAccept::kAccepted) {
+    ++counters_.trajectories_rejected;
+    return;
+  }
+  last_plan_ = hold_;
+  out_.trajectory = &hold_;
 }
 
 PilotCounters Pilot::counters() const {

@@ -41,6 +41,19 @@ struct MissionParams {
   /// h_t, so go back to NAVIGATION.
   double follow_visual_timeout_s = 3.0;
 
+  // --- USV not found (Approach -> Aborted) ----------------------------------------------
+  /// In Approach, within this horizontal distance of the estimated pad, the UAV is over the
+  /// boat [m]. 5 m at h_a = 15 m is 18 deg off the camera axis: inside the D435's 21 deg
+  /// vertical half field of view, so the tag is in the image.
+  double usv_search_radius_m = 5.0;
+  /// Over the boat in Approach without a single visual measurement for this long, the
+  /// visual sensors cannot see the boat (fog, spray on both, a failed camera): the state
+  /// machine gives up (Aborted) and the pilot holds at a safe height [s]. The detectors run
+  /// at 10 Hz or faster and acquire within a second when they work; 20 s outlasts a 3 s
+  /// occlusion and a few aborted re-acquisitions, and leaves the hold inside a 120 s
+  /// mission.
+  double usv_search_timeout_s = 20.0;
+
   // --- UAV stable above (Tracking -> Tracking stable) ------------------------------------
   /// Horizontal distance UAV-pad centre to enter [m]. 1 m: above the 2.5 x 1.7 m pad.
   double stable_radius_m = 1.0;

@@ -56,6 +56,7 @@ enum class Reason : std::uint8_t {
   kSafeAltitudeRegained,    ///< Climb -> Tracking / Get altitude / Idle
   kMissionTimeout,          ///< -> Aborted
   kTooManyAbortedLandings,  ///< -> Aborted
+  kUsvNotFound,             ///< Approach -> Aborted: over the boat, and no visual for too long
 };
 
 /// The phase a state belongs to (Fig. 3).

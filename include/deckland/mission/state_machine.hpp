@@ -179,6 +179,7 @@ class MissionStateMachine {
   double landing_ok_since_ = detail::kNaN;
   double landing_fail_since_ = detail::kNaN;
   double pad_miss_since_ = detail::kNaN;
+  double search_since_ = detail::kNaN;  ///< over the boat in Approach without a visual
   GuardStatus guards_{};
   EventLog log_{};
 };

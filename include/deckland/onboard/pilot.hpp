@@ -277,6 +277,11 @@ class Pilot {
  private:
   /// Counts a planning cycle and hands a new plan over.
   bool hand_over(const PlanStep& step);
+  /// Aborted: the safe hold. On entry the hold point is the UAV's position, raised to at
+  /// least the minimum altitude plus the climb margin (MissionParams); the trajectory climbs
+  /// there at the planner's climb speed and hovers, heading kept. Re-issued at the
+  /// navigation rate so the tracker never runs out of it.
+  void hold(double t_s, const math::EulerState& x, bool entered);
 
   PilotParams params_;
   mission::MissionStateMachine msm_;
@@ -294,6 +299,11 @@ class Pilot {
   long cycles_ = 0;
   double t_last_cycle_ = kNaN;
   int n_slow_prediction_ = 1;  ///< cycles per prediction in NAVIGATION
+  mpc::Trajectory hold_{};
+  Eigen::Vector3d hold_start_w_ = Eigen::Vector3d::Zero();
+  double hold_z_ = kNaN;
+  double hold_heading_ = 0.0;
+  double hold_t0_ = kNaN;
 };
 
 }  // namespace deckland::onboard

@@ -351,3 +351,45 @@ TEST(EventLog, KeepsTheMostRecentInOrder) {
 
 }  // namespace
 }  // namespace deckland::mission::test
+
+// --- Approach -> Aborted (USV not found) ---------------------------------------------------
+namespace deckland::mission::test {
+namespace {
+
+/// In Approach over the boat (dxy east of the pad at h_a) with no visual ever.
+MissionInput blind_over_boat(double t, double dxy) {
+  MissionInput in = nav_input(t, 15.0);
+  in.p_w_uav = kPad + Eigen::Vector3d(dxy, 0.0, 0.0);
+  in.p_w_uav.z() = 15.0;
+  return in;
+}
+
+TEST(FallbackApproach, OverTheBoatWithoutAVisualForTheTimeoutGivesUp) {
+  Harness h;
+  h.drive_to(State::kApproach);
+  const double t0 = h.t();
+  const MissionOutput o =
+      h.run_until_transition(30.0, [](double t) { return blind_over_boat(t, 2.0); });
+  ASSERT_TRUE(o.transitioned);
+  EXPECT_EQ(o.state, State::kAborted);
+  EXPECT_EQ(o.event.reason, Reason::kUsvNotFound);
+  EXPECT_NEAR(o.event.t_s - t0, h.params.usv_search_timeout_s, 2 * kDt);
+}
+
+TEST(FallbackApproach, FarFromTheBoatOrWithARecentVisualItKeepsSearching) {
+  Harness h;
+  h.drive_to(State::kApproach);
+  // Still flying toward the boat: no timeout, however long.
+  h.run_no_transition(40.0, [](double t) { return blind_over_boat(t, 10.0); });
+  // Over the boat with detections that are always 0.6 s old: too old to count as
+  // acquired (0.5 s), but the sensors are not blind.
+  h.run_no_transition(40.0, [](double t) {
+    MissionInput in = blind_over_boat(t, 1.0);
+    in.t_last_visual_s = t - 0.6;
+    return in;
+  });
+  EXPECT_EQ(h.sm.state(), State::kApproach);
+}
+
+}  // namespace
+}  // namespace deckland::mission::test
