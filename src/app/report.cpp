@@ -76,6 +76,36 @@ std::vector<std::pair<std::string, std::string>> read_groups(const std::string& 
   return groups;
 }
 
+void count_outcome(std::vector<std::pair<std::string, int>>& counts, const std::string& outcome) {
+  for (auto& [name, n] : counts) {
+    if (name == outcome) {
+      ++n;
+      return;
+    }
+  }
+  counts.emplace_back(outcome, 1);
+}
+
+std::size_t outcome_rank(const std::string& name) {
+  const auto it = std::find_if(kOutcomeOrder.begin(), kOutcomeOrder.end(),
+                               [&](const char* o) { return name == o; });
+  return static_cast<std::size_t>(it - kOutcomeOrder.begin());
+}
+
+void sort_outcomes(std::vector<std::pair<std::string, int>>& counts) {
+  std::sort(counts.begin(), counts.end(), [](const auto& a, const auto& b) {
+    const std::size_t ra = outcome_rank(a.first), rb = outcome_rank(b.first);
+    return ra != rb ? ra < rb : a.first < b.first;
+  });
+}
+
+int outcome_count(const ReportGroup& g, const std::string& name) {
+  for (const auto& [o, n] : g.outcomes) {
+    if (o == name) return n;
+  }
+  return 0;
+}
+
 }  // namespace
 
 double ReportGroup::success_rate() const {
@@ -128,6 +158,7 @@ Report build_report(const std::string& dir) {
     }
     ReportGroup& g = per[static_cast<std::size_t>(r.group_index)];
     ++g.runs;
+    count_outcome(g.outcomes, r.outcome);
     g.successes += r.success ? 1 : 0;
     // A count: a value that is not a non-negative integer a run can reach is a malformed
     // runs.csv (std::lround of a huge value is undefined, and the sum could overflow).
@@ -148,6 +179,7 @@ Report build_report(const std::string& dir) {
     }
   }
   for (std::size_t g = 0; g < groups.size(); ++g) {
+    sort_outcomes(per[g].outcomes);
     auto stats = [&](std::string_view name) {
       return summarize_values(values[g][metric_index(name)]);
     };
@@ -194,12 +226,43 @@ std::string format_report_markdown(const Report& rep) {
       "\nSuccess rate and failures over all runs; aborted landings summed over all runs "
       "(LANDING -> FOLLOW fallbacks); the other columns over the runs that touched down "
       "(std: sample standard deviation; '-': no touchdown).\n";
+  // Runs per outcome: a column per outcome any group had, in kOutcomeOrder.
+  std::vector<std::pair<std::string, int>> seen;
+  for (const ReportGroup& g : rep.groups) {
+    for (const auto& [name, n] : g.outcomes) {
+      for (int i = 0; i < n; ++i) count_outcome(seen, name);
+    }
+  }
+  sort_outcomes(seen);
+  out += "\n| setup | method | runs |";
+  std::string rule = "|---|---|---:|";
+  for (const auto& [name, n] : seen) {
+    out += fmt::format(" {} |", name);
+    rule += "---:|";
+  }
+  out += "\n" + rule + "\n";
+  for (const ReportGroup& g : rep.groups) {
+    out += fmt::format("| {} | {} | {} |", g.setup, g.method, g.runs);
+    for (const auto& [name, n] : seen) out += fmt::format(" {} |", outcome_count(g, name));
+    out += "\n";
+  }
+  out +=
+      "\nRuns per outcome (the first failed criterion; safe_abort: the mission gave up and "
+      "the UAV held safely, not a success).\n";
   if (rep.success_criteria.is_object() && rep.success_criteria.contains("rule") &&
       rep.success_criteria["rule"].is_string()) {
     out += fmt::format("Success: {}.\n", rep.success_criteria["rule"].get<std::string>());
   }
   return out;
 }
+
+namespace {
+nlohmann::json outcomes_json(const ReportGroup& g) {
+  nlohmann::json o = nlohmann::json::object();
+  for (const auto& [name, n] : g.outcomes) o[name] = n;
+  return o;
+}
+}  // namespace
 
 nlohmann::json report_json(const Report& rep) {
   nlohmann::json setups = nlohmann::json::array();
@@ -220,7 +283,8 @@ nlohmann::json report_json(const Report& rep) {
            {"landing_duration_s", stat_json(g.landing_duration_s, "std")},
            {"vertical_impact_velocity_mps", stat_json(g.vertical_impact_velocity_mps, "max")},
            {"roll_error_deg", stat_json(g.roll_error_deg, "std")},
-           {"pitch_error_deg", stat_json(g.pitch_error_deg, "std")}});
+           {"pitch_error_deg", stat_json(g.pitch_error_deg, "std")},
+           {"outcomes", outcomes_json(g)}});
     }
     setups.push_back({{"setup", s}, {"methods", methods}});
   }

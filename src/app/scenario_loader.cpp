@@ -82,6 +82,18 @@ class Reader {
     }
   }
   YamlMap& yaml() { return m_; }
+  /// A list of mappings into `items` (replacing them when the key is present), each read by
+  /// visit_item(Reader&, T&) and finished.
+  template <class T, class F>
+  void list(const char* key, std::vector<T>& items, F&& visit_item) {
+    if (!m_.has(key)) return;
+    items.clear();
+    for (YamlMap& item : m_.list_of_maps(key)) {
+      Reader r(std::move(item));
+      visit_item(r, items.emplace_back());
+      r.finish();
+    }
+  }
 
  private:
   template <class Vec>
@@ -122,6 +134,17 @@ class Writer {
   void vec(const char* key, Eigen::Vector2d& v, double, double) { (*j_)[key] = {v.x(), v.y()}; }
   void vec(const char* key, Eigen::Vector3d& v, double, double) {
     (*j_)[key] = {v.x(), v.y(), v.z()};
+  }
+  template <class T, class F>
+  void list(const char* key, std::vector<T>& items, F&& visit_item) {
+    nlohmann::json& a = (*j_)[key];
+    a = nlohmann::json::array();
+    for (T& item : items) {
+      nlohmann::json o = nlohmann::json::object();
+      Writer w(o);
+      visit_item(w, item);
+      a.push_back(std::move(o));
+    }
   }
   void bias(const char* key, sensing::BiasParams& b, const char* sigma_key, double scale, double) {
     nlohmann::json& o = (*j_)[key];

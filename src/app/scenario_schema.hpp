@@ -7,12 +7,14 @@
 /// per kind of value (number, integer, boolean, text, degrees, choice, vec, bias); a reader
 /// leaves a field as it is when its key is absent.
 
+#include <cmath>
 #include <initializer_list>
 #include <numbers>
 #include <string>
 #include <utility>
 
 #include "deckland/app/landing_profile_keys.hpp"
+#include "deckland/app/yaml_config.hpp"
 #include "deckland/sea/sea_state.hpp"
 #include "deckland/sim/scenario.hpp"
 
@@ -254,6 +256,8 @@ void visit_mission(V& v, sim::Scenario& sc) {
   m.number("altitude_tolerance_m", p.altitude_tolerance_m, 0.01, 100.0);
   m.number("visual_acquire_timeout_s", p.visual_acquire_timeout_s, 0.01, 100.0);
   m.number("follow_visual_timeout_s", p.follow_visual_timeout_s, 0.01, 100.0);
+  m.number("usv_search_radius_m", p.usv_search_radius_m, 0.01, 1000.0);
+  m.number("usv_search_timeout_s", p.usv_search_timeout_s, 0.01, 1e4);
   m.number("stable_radius_m", p.stable_radius_m, 0.01, 100.0);
   m.number("stable_height_tolerance_m", p.stable_height_tolerance_m, 0.01, 100.0);
   m.number("stable_speed_mps", p.stable_speed_mps, 0.01, 100.0);
@@ -350,6 +354,70 @@ void visit_success(V& v, sim::SuccessCriteria& s) {
   m.finish();
 }
 
+/// One injected fault (sim::FaultSpec): its type, its start (`at_s`, or `on` a mission state
+/// with `delay_s`), `duration_s` (absent: to the end of the run) and the type's parameters.
+/// `magnitude` is in the type's unit (sim::magnitude_range), degrees for boat_turn.
+template <class V>
+void visit_fault(V& m, sim::FaultSpec& f) {
+  Options<sim::FaultType> types{{"gnss_outage", sim::FaultType::kGnssOutage},
+                                {"gnss_jump", sim::FaultType::kGnssJump},
+                                {"link_outage", sim::FaultType::kLinkOutage},
+                                {"link_latency", sim::FaultType::kLinkLatency},
+                                {"tag_occlusion", sim::FaultType::kTagOcclusion},
+                                {"visual_occlusion", sim::FaultType::kVisualOcclusion},
+                                {"tag_outliers", sim::FaultType::kTagOutliers},
+                                {"usv_imu_frozen", sim::FaultType::kUsvImuFrozen},
+                                {"usv_imu_nan", sim::FaultType::kUsvImuNan},
+                                {"odometry_jump", sim::FaultType::kOdometryJump},
+                                {"wind", sim::FaultType::kWind},
+                                {"rotor_weak", sim::FaultType::kRotorWeak},
+                                {"boat_turn", sim::FaultType::kBoatTurn}};
+  Options<mission::State> states{{"get_altitude", mission::State::kGetAltitude},
+                                 {"approach", mission::State::kApproach},
+                                 {"tracking", mission::State::kTracking},
+                                 {"tracking_stable", mission::State::kTrackingStable},
+                                 {"descent", mission::State::kDescent},
+                                 {"flare", mission::State::kFlare},
+                                 {"climb", mission::State::kClimb}};
+  if constexpr (V::kReading) {
+    if (!m.has("type")) {
+      throw ConfigError(m.yaml().where("type") + ": expected a fault type, got nothing");
+    }
+    if (m.has("on") && m.has("at_s")) {
+      throw ConfigError(m.yaml().where("on") + ": expected either 'on' or 'at_s', got both");
+    }
+  }
+  m.choice("type", f.type, types);
+  if (m.has("on") || (!V::kReading && f.on_state)) {
+    mission::State st = f.on_state.value_or(mission::State::kDescent);
+    m.choice("on", st, states);
+    f.on_state = st;
+    m.number("delay_s", f.start_s, 0.0, 1e6);
+  } else {
+    m.number("at_s", f.start_s, 0.0, 1e6);
+  }
+  m.number("duration_s", f.duration_s, 1e-3, 1e6);
+  const sim::MagnitudeRange r = sim::magnitude_range(f.type);
+  if constexpr (V::kReading) {
+    if (!r.used && m.has("magnitude")) {
+      throw ConfigError(m.yaml().where("magnitude") + ": expected no magnitude for " +
+                        std::string(sim::to_string(f.type)) + ", got one");
+    }
+  }
+  if (r.used && f.type == sim::FaultType::kBoatTurn) {
+    m.degrees("magnitude", f.magnitude, -180.0, 180.0);
+  } else if (r.used && (V::kReading || !std::isnan(f.magnitude))) {
+    m.number("magnitude", f.magnitude, r.lo, r.hi);
+  }
+  if (f.type == sim::FaultType::kTagOutliers) m.number("probability", f.probability, 0.0, 1.0);
+  if (f.type == sim::FaultType::kGnssJump || f.type == sim::FaultType::kOdometryJump ||
+      f.type == sim::FaultType::kWind) {
+    m.degrees("direction_deg", f.direction_rad, -360.0, 360.0);
+  }
+  if (f.type == sim::FaultType::kWind) m.number("gust_std_mps", f.gust_std_mps, 0.0, 20.0);
+  if (f.type == sim::FaultType::kRotorWeak) m.integer("rotor", f.rotor, 0, 3);
+}
+
 /// The whole schema. `randomize` and `seed` are handled by load_scenario before this.
 template <class V>
 void visit_scenario(V& v, sim::Scenario& s, std::string& description) {
@@ -368,6 +436,7 @@ void visit_scenario(V& v, sim::Scenario& s, std::string& description) {
   v.number("time_limit_s", s.time_limit_s, 1.0, 3600.0);
   v.number("settle_after_landed_s", s.settle_after_landed_s, 0.0, 60.0);
   v.number("max_after_contact_s", s.max_after_contact_s, 0.0, 60.0);
+  v.number("abort_hold_s", s.abort_hold_s, 0.0, 600.0);
   v.number("usv_history_s", s.usv_history_s, 0.0, 3600.0);
   visit_sea(v, s.waves);
   visit_usv(v, s.boat);
@@ -385,6 +454,7 @@ void visit_scenario(V& v, sim::Scenario& s, std::string& description) {
   visit_planner(v, s.planner, s.plan_init);
   visit_mpc(v, s.mpc);
   visit_success(v, s.success);
+  v.list("faults", s.faults, [](auto& m, sim::FaultSpec& f) { visit_fault(m, f); });
 }
 
 }  // namespace deckland::app::schema

@@ -135,7 +135,42 @@ nlohmann::json counters_json(const sim::RunCounters& c) {
           {"link_lost", c.link_lost},
           {"apriltag_valid", c.apriltag_valid},
           {"uvdar_valid", c.uvdar_valid},
-          {"queue_overflows", c.queue_overflows}};
+          {"queue_overflows", c.queue_overflows},
+          {"fault_dropped", c.fault_dropped}};
+}
+
+nlohmann::json event_json(const sim::EventRecord& e) {
+  return {{"t_s", e.t_s},
+          {"from", mission::to_string(e.from)},
+          {"to", mission::to_string(e.to)},
+          {"reason", mission::to_string(e.reason)}};
+}
+
+/// The scenario's faults as they ran (when each started and ends) and every abort with the
+/// faults active at it.
+void put_faults(nlohmann::json& j, const sim::RunResult& r) {
+  nlohmann::json faults = nlohmann::json::array();
+  for (std::size_t i = 0; i < r.faults.size(); ++i) {
+    const sim::FaultRecord& f = r.faults[i];
+    faults.push_back({{"index", i},
+                      {"type", sim::to_string(f.type)},
+                      {"started", f.started},
+                      {"t_start_s", num(f.t_start_s)},
+                      {"t_end_s", num(f.t_end_s)}});
+  }
+  nlohmann::json aborts = nlohmann::json::array();
+  for (const sim::AbortRecord& a : r.aborts) {
+    nlohmann::json active = nlohmann::json::array();
+    for (std::size_t i = 0; i < r.faults.size(); ++i) {
+      if ((a.active_faults >> i) & 1U) active.push_back(sim::to_string(r.faults[i].type));
+    }
+    nlohmann::json e = event_json(a.event);
+    e["active_faults"] = active;
+    aborts.push_back(std::move(e));
+  }
+  j["faults"] = faults;
+  j["aborts"] = aborts;
+  j["aborted_time_s"] = num(r.aborted_time_s);
 }
 
 }  // namespace
@@ -242,12 +277,7 @@ SimulationResult simulate(const LoadedScenario& loaded, const std::string& trace
 nlohmann::json run_json(const LoadedScenario& loaded, const SimulationResult& run) {
   const sim::RunResult& r = run.result;
   nlohmann::json events = nlohmann::json::array();
-  for (const sim::EventRecord& e : r.events) {
-    events.push_back({{"t_s", e.t_s},
-                      {"from", mission::to_string(e.from)},
-                      {"to", mission::to_string(e.to)},
-                      {"reason", mission::to_string(e.reason)}});
-  }
+  for (const sim::EventRecord& e : r.events) events.push_back(event_json(e));
   nlohmann::json randomized = nlohmann::json::object();
   for (const auto& [key, value] : loaded.randomized) randomized[key] = value;
   nlohmann::json j = {{"schema", "deckland.run.v1"},
@@ -277,6 +307,7 @@ nlohmann::json run_json(const LoadedScenario& loaded, const SimulationResult& ru
                       {"wall_s", run.wall_s},
                       {"trace_rows", run.trace_rows},
                       {"plans", run.plan_rows}};
+  put_faults(j, r);
   if (!run.solve_times.seconds.empty()) {
     j["planner_solve_time_s"] = {{"count", run.solve_times.seconds.size()},
                                  {"median", run.solve_times.median_s()},

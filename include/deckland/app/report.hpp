@@ -16,7 +16,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include <array>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "deckland/app/campaign_io.hpp"
@@ -36,6 +38,9 @@ struct ReportGroup {
   SummaryStats vertical_impact_velocity_mps{};
   SummaryStats roll_error_deg{};
   SummaryStats pitch_error_deg{};
+  /// Runs per outcome (runs.csv "outcome"), in kOutcomeOrder, then any other name
+  /// alphabetically; outcomes no run had are left out.
+  std::vector<std::pair<std::string, int>> outcomes;
   int failures() const { return runs - successes; }
   double success_rate() const;  ///< NaN without runs
 };
@@ -48,6 +53,12 @@ struct Report {
   std::vector<ReportGroup> groups;  ///< grouped by setup (setups order), file order within
 };
 
+/// The order of the outcome columns: success, then the safe ends, then the failures
+/// (sim::Outcome's names).
+inline constexpr std::array<const char*, 11> kOutcomeOrder{
+    "success",     "safe_abort",      "time_limit", "aborted",     "water_contact", "hull_contact",
+    "outside_pad", "impact_too_fast", "roll_error", "pitch_error", "diverged"};
+
 /// The setup part of a group name (before the last '/'; the whole name without one).
 std::string setup_of_group(const std::string& group_name);
 
@@ -56,14 +67,15 @@ std::string setup_of_group(const std::string& group_name);
 /// JSON, or runs that do not belong to the groups of summary.json.
 Report build_report(const std::string& dir);
 
-/// One Markdown table: a row per group, rows grouped by setup, a column per statistic.
+/// Two Markdown tables: a row per group, rows grouped by setup, a column per statistic; then
+/// the runs per outcome, a column per outcome any run had.
 std::string format_report_markdown(const Report& report);
 
 /// Schema "deckland.report.v1": {schema, campaign, dir, success_criteria, setups: [{setup,
 /// methods: [{group, method, runs, successes, failures, success_rate, touchdowns,
 /// aborted_landings, position_error_m: {mean, std, count}, landing_duration_s: {mean, std,
 /// count}, vertical_impact_velocity_mps: {mean, max, count}, roll_error_deg: {std, mean,
-/// count}, pitch_error_deg: {std, mean, count}}]}]}; NaN is null.
+/// count}, pitch_error_deg: {std, mean, count}, outcomes: {name: runs}}]}]}; NaN is null.
 nlohmann::json report_json(const Report& report);
 
 }  // namespace deckland::app
