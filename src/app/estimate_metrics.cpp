@@ -51,6 +51,8 @@ const char* add_name(int r) {
       return "not_initialized";
     case estimation::AddResult::kBufferFull:
       return "buffer_full";
+    case estimation::AddResult::kRepeated:
+      return "repeated";
   }
   return "unknown";
 }
@@ -465,7 +467,7 @@ nlohmann::json EstimateMetrics::report(const estimation::UsvEstimator& est,
     channels[estimation::channel_name(static_cast<estimation::Channel>(c))] = {
         {"used", k.accepted + k.forced},
         {"rejected", k.gated + k.invalid_flag + k.nonfinite + k.bad_covariance + k.too_old +
-                         k.not_initialized + k.buffer_full},
+                         k.not_initialized + k.buffer_full + k.repeated},
         {"accepted", k.accepted},
         {"forced", k.forced},
         {"gated", k.gated},
@@ -474,7 +476,8 @@ nlohmann::json EstimateMetrics::report(const estimation::UsvEstimator& est,
         {"bad_covariance", k.bad_covariance},
         {"too_old", k.too_old},
         {"not_initialized", k.not_initialized},
-        {"buffer_full", k.buffer_full}};
+        {"buffer_full", k.buffer_full},
+        {"repeated", k.repeated}};
   }
   out["counters"] = {{"estimator_channels", channels},
                      {"sensors", sensors_.to_json()},

@@ -240,6 +240,9 @@ AddResult UsvEstimator::count_reject(AddResult r, Channel first, int n) {
       case AddResult::kBufferFull:
         ++c.buffer_full;
         break;
+      case AddResult::kRepeated:
+        ++c.repeated;
+        break;
       case AddResult::kQueued:
         break;
     }
@@ -313,6 +316,15 @@ AddResult UsvEstimator::add(const sensing::UsvImuMeasurement& m) {
   const Channel ch = Channel::kImuAttitude;
   if (!m.valid) return count_reject(AddResult::kInvalidFlag, ch, 2);
   if (!std::isfinite(m.t_meas)) return count_reject(AddResult::kNonFinite, ch, 2);
+  Eigen::Matrix<double, 9, 1> values;
+  values << m.euler_w_b, m.omega_b,
+      m.has_specific_force ? m.f_b : Eigen::Vector3d::Constant(sensing::kNaN);
+  // NaN never compares equal: a NaN stream is not "repeated" (it is rejected below).
+  const bool repeated = (values.array() == last_imu_values_.array()).head<6>().all() &&
+                        (!m.has_specific_force ||
+                         (values.tail<3>().array() == last_imu_values_.tail<3>().array()).all());
+  last_imu_values_ = values;
+  if (repeated) return count_reject(AddResult::kRepeated, ch, 2);
   sensing::UsvImuMeasurement c = m;
   // Sub-parts that fail their checks are marked NaN and skipped in apply().
   auto check = [&](Eigen::Vector3d& v, const Eigen::Matrix3d& cov, Channel sub) {

@@ -97,6 +97,10 @@ enum class AddResult : std::uint8_t {
   kTooOld,          ///< t_meas before the history window (older than max_delay_s)
   kNotInitialized,  ///< the filter has no initial state yet
   kBufferFull,      ///< measurement buffer full
+  /// A boat IMU sample equal to the one before it in every value: a hung driver resending
+  /// its last sample with fresh stamps, not a measurement (a noisy gyro and accelerometer
+  /// never repeat to the last bit).
+  kRepeated,
 };
 
 /// Per-channel counters. accepted + forced + gated = updates performed (first pass only;
@@ -111,6 +115,7 @@ struct ChannelCounters {
   std::uint64_t too_old = 0;
   std::uint64_t not_initialized = 0;
   std::uint64_t buffer_full = 0;
+  std::uint64_t repeated = 0;
 };
 
 struct UsvEstimatorParams {
@@ -280,6 +285,9 @@ class UsvEstimator {
 
   bool have_imu_attitude_ = false;
   Eigen::Vector3d last_imu_euler_ = Eigen::Vector3d::Zero();
+  /// The values of the last IMU sample, to recognise a repeated one (AddResult::kRepeated).
+  Eigen::Matrix<double, 9, 1> last_imu_values_ =
+      Eigen::Matrix<double, 9, 1>::Constant(std::numeric_limits<double>::quiet_NaN());
 
   std::array<double, 7> gate_{};  ///< chi-square threshold by dimension 1..6
   std::array<ChannelCounters, kNumChannels> counters_{};

@@ -151,6 +151,31 @@ TEST(EstimatorRobustness, PartlyInvalidImuSampleUsesTheValidPart) {
   EXPECT_TRUE(a.est.x().allFinite());
 }
 
+TEST(EstimatorRobustness, RepeatedImuSampleIsRejectedNotUsed) {
+  // A hung AHRS driver resends its last sample with new stamps (sim/faults.hpp
+  // usv_imu_frozen): the repeat is rejected with its own status and never updates the
+  // filter; the next real sample is used again.
+  Harness a(test::harness_params(), 14);
+  for (int i = 0; i < 100; ++i) a.step();
+  test::Noise n(4);
+  auto imu = test::make_imu(a.time(), 0.0, euler(a.truth), Eigen::Vector3d::Zero(),
+                            test::diag3(0.01, 0.01, 0.01), test::diag3(0.01, 0.01, 0.01), n);
+  EXPECT_EQ(a.est.add(imu), AddResult::kQueued);
+  const auto accepted = a.est.counters(Channel::kImuAttitude).accepted;
+  auto stale = imu;
+  stale.t_meas += 0.01;
+  stale.t_arrival += 0.01;
+  EXPECT_EQ(a.est.add(stale), AddResult::kRepeated);
+  EXPECT_EQ(a.est.counters(Channel::kImuAttitude).repeated, 1u);
+  EXPECT_EQ(a.est.counters(Channel::kImuRate).repeated, 1u);
+  a.est.advance_to(a.time() + 0.02);
+  EXPECT_EQ(a.est.counters(Channel::kImuAttitude).accepted, accepted + 1);  // the first only
+  auto fresh = stale;
+  fresh.t_meas += 0.01;
+  fresh.omega_b.x() += 1e-6;  // one value differs: a real sample
+  EXPECT_EQ(a.est.add(fresh), AddResult::kQueued);
+}
+
 TEST(EstimatorRobustness, OutlierIsGatedAndHasNoEffect) {
   Harness a(test::harness_params(), 13);
   Harness b(test::harness_params(), 13);
