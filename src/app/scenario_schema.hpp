@@ -303,7 +303,8 @@ void visit_mission(V& v, sim::Scenario& sc) {
 }
 
 template <class V>
-void visit_planner(V& v, planner::PlannerParams& p, sim::PlanInit& init) {
+void visit_planner(V& v, planner::PlannerParams& p, sim::PlanInit& init,
+                   control::DisturbanceObserverParams& dob) {
   auto m = v.map("planner");
   m.boolean("tilt_consistent_reference", p.tilt_consistent_reference);
   m.number("navigation_rate_hz", p.navigation_rate_hz, 0.1, 1000.0);
@@ -323,6 +324,13 @@ void visit_planner(V& v, planner::PlannerParams& p, sim::PlanInit& init) {
   i.number("reset_velocity_mps", init.reset_velocity_mps, 0.0, 100.0);
   i.degrees("reset_attitude_deg", init.reset_attitude_rad, 0.0, 180.0);
   i.finish();
+  // The external-acceleration observer of the offset-free MPC (control/disturbance_observer.hpp).
+  auto d = m.map("disturbance_observer");
+  d.boolean("enabled", dob.enabled);
+  d.number("bandwidth_radps", dob.bandwidth_radps, 0.01, 100.0);
+  d.number("max_accel_mps2", dob.max_accel_mps2, 0.01, 100.0);
+  d.number("max_gap_s", dob.max_gap_s, 0.001, 10.0);
+  d.finish();
   m.finish();
 }
 
@@ -451,7 +459,7 @@ void visit_scenario(V& v, sim::Scenario& s, std::string& description) {
     m.finish();
   }
   visit_mission(v, s);
-  visit_planner(v, s.planner, s.plan_init);
+  visit_planner(v, s.planner, s.plan_init, s.disturbance_observer);
   visit_mpc(v, s.mpc);
   visit_success(v, s.success);
   v.list("faults", s.faults, [](auto& m, sim::FaultSpec& f) { visit_fault(m, f); });

@@ -83,7 +83,8 @@ Se3Output Se3Controller::update(const UavState& x, const Reference& ref, double 
   }
   const Eigen::Vector3d a_fb =
       -(p.kp.array() * e_p.array()).matrix() - (p.kv.array() * e_v.array()).matrix() - integral_w_;
-  Eigen::Vector3d f_d = p.mass_kg * (a_fb + ref.a_w + Eigen::Vector3d(0.0, 0.0, p.gravity_mps2));
+  Eigen::Vector3d f_d =
+      p.mass_kg * (a_fb + ref.a_w - disturbance_w_ + Eigen::Vector3d(0.0, 0.0, p.gravity_mps2));
 
   // Tilt limit: keep the vertical component, shrink the horizontal one.
   const double tan_tilt = std::tan(p.max_tilt_rad);

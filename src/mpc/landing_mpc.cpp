@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "deckland/math/discretize.hpp"
 #include "deckland/math/rotation.hpp"
 
 namespace deckland::mpc {
@@ -80,6 +81,9 @@ struct LandingMpc::Workspace {
   Eigen::Matrix<double, 2 * kHorizon, 1> free_soft_vxy =
       Eigen::Matrix<double, 2 * kHorizon, 1>::Zero();  ///< free response of vx_w, vy_w
   VectorY predicted = VectorY::Zero();
+  /// Response of y_1..y_N to a unit constant acceleration along each axis of Y.
+  Eigen::Matrix<double, kNy, 3> disturbance_response = Eigen::Matrix<double, kNy, 3>::Zero();
+  Eigen::Vector3d disturbance_y = Eigen::Vector3d::Zero();  ///< of the current solve
   VectorDu g = VectorDu::Zero();
   VectorDu du = VectorDu::Zero();
   VectorDu prev_du = VectorDu::Zero();
@@ -109,12 +113,27 @@ LandingMpc::LandingMpc(const MpcParams& params, const uav::UavParams& uav)
   settings.max_iterations = params_.max_iterations;
   ws_ = std::make_unique<Workspace>(settings);
   build_constant_rows();
+  // The disturbance as an input of the continuous model (into v'), held over each step.
+  Eigen::Matrix<double, kNx, 3> Ec = Eigen::Matrix<double, kNx, 3>::Zero();
+  Ec.block<3, 3>(idx::kVx, 0).setIdentity();
+  Eigen::Matrix<double, kNx, kNx> Ad;
+  Eigen::Matrix<double, kNx, 3> Ed;
+  math::discretize_zoh<kNx, 3>(lin_.Ac, Ec, kStepS, Ad, Ed);
+  Eigen::Matrix<double, kNx, 3> x = Ed;  // y_1
+  for (int k = 0; k < kN; ++k) {
+    ws_->disturbance_response.block<kNx, 3>(k * kNx, 0) = x;
+    x = Ad * x + Ed;
+  }
 }
 
 LandingMpc::~LandingMpc() = default;
 
 const MpcQp& LandingMpc::last_qp() const {
   return ws_->qp;
+}
+
+void LandingMpc::set_disturbance(const Eigen::Vector3d& accel_w) {
+  disturbance_w_ = accel_w.allFinite() ? accel_w : Eigen::Vector3d::Zero();
 }
 
 void LandingMpc::reset() {
@@ -225,8 +244,10 @@ MpcResult LandingMpc::solve(double t_s, const math::Vector12& x0_w, const Eigen:
     }
   }
 
-  // g = Gamma' W (Phi z0 - r).
+  // g = Gamma' W (Phi z0 + D d - r), D d the disturbance's response (set_disturbance).
   w.free.noalias() = condensed_->phi() * w.z0;
+  w.disturbance_y = R_y_w * disturbance_w_;
+  if (!disturbance_w_.isZero()) w.free.noalias() += w.disturbance_response * w.disturbance_y;
   w.work = w.free - w.reference;
   for (int k = 0; k < kN; ++k) {
     const math::Vector12& wk = (k + 1 < kN) ? q : params_.terminal_weight;
@@ -348,6 +369,7 @@ void LandingMpc::roll_out(double t_s, const Eigen::Vector4d& u_prev, const Vecto
                           MpcResult& out) {
   Workspace& w = *ws_;
   condensed_->predict(w.z0, du, w.predicted);
+  if (!disturbance_w_.isZero()) w.predicted.noalias() += w.disturbance_response * w.disturbance_y;
   const Eigen::Matrix<double, kNx, kNu> Bc_scaled = lin_.Bc * discrete_.input_scale;
   Eigen::Vector4d u_dev = u_prev.array() - u_hover_;  // u_k - u_h
   for (int k = 0; k < kN; ++k) {
@@ -356,7 +378,8 @@ void LandingMpc::roll_out(double t_s, const Eigen::Vector4d& u_prev, const Vecto
     u_dev += du_k;
     const math::Vector12 xk = k == 0 ? math::Vector12(w.z0.head<kNx>())
                                      : math::Vector12(w.predicted.segment<kNx>((k - 1) * kNx));
-    const math::Vector12 xdot = lin_.Ac * xk + Bc_scaled * u_dev;
+    math::Vector12 xdot = lin_.Ac * xk + Bc_scaled * u_dev;
+    xdot.segment<3>(idx::kVx) += w.disturbance_y;  // kinematic: the tracker's Hermite needs it
     TrajectorySample& s = out.trajectory.samples[static_cast<std::size_t>(k)];
     s.t = t_s + k * kStepS;
     s.p_w = w.p0 + w.R_w_y * xk.segment<3>(idx::kX);

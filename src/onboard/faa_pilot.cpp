@@ -109,12 +109,19 @@ void FaaPilot::complete_mission_input(double t_s, mission::MissionInput& in) con
 Pilot::PlanStep FaaPilot::on_plan(const planner::UavPlanState& x, mission::State state) {
   planner::UavPlanState ps = x;
   plan_initial_state(ps.t_s, ps.x);
+  // Offset-free MPC when the UAV moves with the boat (disturbance_observer.hpp says why
+  // not in NAVIGATION).
+  const mission::Phase phase = mission::phase_of(state);
+  const bool with_boat = phase == mission::Phase::kFollow || phase == mission::Phase::kLanding;
+  const Eigen::Vector3d d =
+      params().disturbance.enabled && with_boat ? disturbance_accel_w() : Eigen::Vector3d::Zero();
+  planner_.set_disturbance(d);
   const auto t_solve = std::chrono::steady_clock::now();
   const planner::PlanOutput& plan = planner_.update(ps, state, deck_prediction());
   const double solve_us =
       std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t_solve).count();
-  return PlanStep{plan.status, plan.mpc.iterations, plan.mpc.max_slack, &plan.mpc.trajectory,
-                  solve_us};
+  return PlanStep{
+      plan.status, plan.mpc.iterations, plan.mpc.max_slack, &plan.mpc.trajectory, solve_us, d};
 }
 
 void FaaPilot::plan_initial_state(double tq, math::EulerState& x) {

@@ -101,8 +101,9 @@ Pilot::Pilot(const PilotParams& params)
       msm_(params.mission, params.landing),
       detector_(params.touchdown),
       n_slow_prediction_(std::max(
-          1, static_cast<int>(
-                 std::lround(params.cycle_rate_hz / params.planner.navigation_rate_hz)))) {}
+          1,
+          static_cast<int>(std::lround(params.cycle_rate_hz / params.planner.navigation_rate_hz)))),
+      dob_(params.disturbance, params.uav.mass_kg, params.uav.gravity_mps2) {}
 
 AddStatus Pilot::add(const sensing::UavOdometry& m) {
   if (!m.valid || !finite(m)) {
@@ -111,6 +112,11 @@ AddStatus Pilot::add(const sensing::UavOdometry& m) {
   }
   odom_ = m;
   have_odom_ = true;
+  // The observer needs the thrust of the same interval: a stale thrust (no sample for
+  // longer than the observer's gap) restarts it instead.
+  if (detector_.touchdown()) dob_.freeze();
+  const bool thrust_fresh = std::abs(m.t_meas - t_thrust_) <= params_.disturbance.max_gap_s;
+  dob_.update(m.t_meas, m.v_w_c, m.R_w_c, thrust_fresh ? thrust_n_ : kNaN);
   return AddStatus::kAccepted;
 }
 
@@ -129,6 +135,10 @@ void Pilot::add(const TouchdownSample& s) {
   in.specific_force_z_mps2 = s.specific_force_z_mps2;
   in.range_m = range_.valid ? range_.distance_m : kNaN;
   detector_.update(in);
+  if (std::isfinite(s.t_s) && std::isfinite(s.thrust_cmd_n)) {
+    thrust_n_ = s.thrust_cmd_n;
+    t_thrust_ = s.t_s;
+  }
 }
 
 math::EulerState Pilot::uav_state() const {
@@ -233,6 +243,7 @@ const CycleOutput& Pilot::cycle(const CycleInput& in) {
   if (hand_over(step)) {
     out_.trajectory = step.trajectory;
     out_.solve_us = step.solve_us;
+    out_.disturbance_accel_w = step.disturbance_w;
   }
   out_.plan = plan_summary();
   return out_;
@@ -295,6 +306,7 @@ void Pilot::hold(double t_s, const math::EulerState& x, bool entered) {
   }
   last_plan_ = hold_;
   out_.trajectory = &hold_;
+  out_.disturbance_accel_w.setZero();
 }
 
 PilotCounters Pilot::counters() const {

@@ -41,6 +41,7 @@ onboard::PilotParams pilot_params(const Scenario& s) {
   p.cycle_rate_hz = s.rates.mission_hz;
   p.range_finder_position_c = s.range_finder.position_c;
   p.range_finder_noise_std_m = s.range_finder.noise_std_m;
+  p.disturbance = s.disturbance_observer;
 
   planner::PlannerParams& pl = p.planner;
   pl.landing_gear_height_m = s.uav.landing_gear_height_m;

@@ -91,6 +91,7 @@ void World::Impl::mission_cycle(TraceSink* sink) {
   if (out.state == mission::State::kLanded) rotor_cmd.armed = false;
   if (out.trajectory == nullptr) return;
   controller.set_trajectory(*out.trajectory);  // the tracker accepts what the pilot's does
+  controller.set_disturbance(out.disturbance_accel_w);
   solve_us_pending = out.solve_us;
   if (sink) sink->plan(t, *out.trajectory, out.solve_us);
 }

@@ -45,6 +45,8 @@ class FlightController {
   TrajectoryAccept set_trajectory(const mpc::Trajectory& trajectory) {
     return tracker_.set_trajectory(trajectory);
   }
+  /// The disturbance the planner's trajectories assume (Se3Controller::set_disturbance).
+  void set_disturbance(const Eigen::Vector3d& accel_w) { se3_.set_disturbance(accel_w); }
 
   /// Outer loop at time t [s]: tracker and SE(3); dt_s is its own period [s].
   const Se3Output& update_position(double t, const UavState& state, double dt_s);

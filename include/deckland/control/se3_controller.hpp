@@ -86,11 +86,18 @@ class Se3Controller {
 
   void reset_integral() { integral_w_.setZero(); }
   const Eigen::Vector3d& integral_accel_w() const { return integral_w_; }
+  /// The external acceleration the planner expects on the UAV [m/s^2] (the offset-free
+  /// MPC's disturbance, onboard::CycleOutput::disturbance_accel_w): the thrust makes the
+  /// reference's acceleration minus it, f = m (a_fb + a_ref - d + g e3). Zero until set.
+  void set_disturbance(const Eigen::Vector3d& accel_w) {
+    disturbance_w_ = accel_w.allFinite() ? accel_w : Eigen::Vector3d::Zero();
+  }
   const Se3ControllerParams& params() const { return params_; }
 
  private:
   Se3ControllerParams params_;
   Eigen::Vector3d integral_w_ = Eigen::Vector3d::Zero();  ///< Ki \int e_p [m/s^2]
+  Eigen::Vector3d disturbance_w_ = Eigen::Vector3d::Zero();
 };
 
 /// The desired attitude whose body z is b3d (unit, b3d.z > 0) and whose ZYX yaw

@@ -110,6 +110,17 @@ class LandingMpc {
   /// Forgets the previous plan and working set (e.g. after a phase jump).
   void reset();
 
+  /// The external acceleration on the UAV in W [m/s^2] (control::DisturbanceObserver),
+  /// held constant over the horizon: the offset-free MPC's disturbance. It enters the
+  /// prediction as an extra input (ZOH, exact for the linear model), so the plan leans into
+  /// a wind it knows. The trajectory stays kinematic (a_w includes it: the tracker
+  /// interpolates p, v and a as one quintic, and an a_w that is not the derivative of v
+  /// makes its acceleration swing at the sample rate); the host's SE(3) subtracts the same
+  /// disturbance from its thrust feed-forward (control::Se3Controller::set_disturbance).
+  /// Zero (the paper's model) until set; kept until changed. Non-finite values set zero.
+  void set_disturbance(const Eigen::Vector3d& accel_w);
+  const Eigen::Vector3d& disturbance() const { return disturbance_w_; }
+
   /// Uses another solver (e.g. the ALGLIB baseline in the benchmark) instead of the
   /// built-in one; nullptr restores the built-in solver. Not owned. No warm start.
   void set_solver(MpcQpSolver* solver) { external_solver_ = solver; }
@@ -137,6 +148,7 @@ class LandingMpc {
 
   MpcParams params_;
   uav::UavParams uav_;
+  Eigen::Vector3d disturbance_w_ = Eigen::Vector3d::Zero();
   uav::HoverLinearisation lin_;
   uav::DiscreteLinearModel discrete_;
   std::unique_ptr<CondensedModel> condensed_;

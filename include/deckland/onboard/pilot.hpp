@@ -35,6 +35,7 @@
 #include <limits>
 #include <string_view>
 
+#include "deckland/control/disturbance_observer.hpp"
 #include "deckland/control/trajectory_tracker.hpp"
 #include "deckland/math/euler_state.hpp"
 #include "deckland/mission/feasibility.hpp"
@@ -138,6 +139,11 @@ struct CycleOutput {
   /// reference and the MPC); NaN without a new plan [us].
   double solve_us = kNaN;
   bool deck_prediction_valid = false;
+  /// The external acceleration on the UAV that `trajectory` assumes [m/s^2] (offset-free
+  /// MPC, control/disturbance_observer.hpp): the host's position controller subtracts it
+  /// from the trajectory's acceleration in its thrust feed-forward
+  /// (control::FlightController::set_disturbance). Zero when the planner does not use it.
+  Eigen::Vector3d disturbance_accel_w = Eigen::Vector3d::Zero();
 };
 
 /// Counters over the pilot's life.
@@ -180,6 +186,10 @@ struct PilotParams {
   /// The range finder's origin in C [m] and its noise [m] (sim::RangeFinderParams'
   /// defaults: 5 cm below the CoG, LIDAR-Lite v3's +-2.5 cm).
   Eigen::Vector3d range_finder_position_c{0.0, 0.0, -0.05};
+  /// The external-acceleration observer (wind, a weak rotor, a mass error) and whether the
+  /// planner uses it (control/disturbance_observer.hpp; MPC-FAA only: MPC-NE as published
+  /// has none).
+  control::DisturbanceObserverParams disturbance{};
   double range_finder_noise_std_m = 0.02;
 
   /// @throws std::invalid_argument naming the first invalid field.
@@ -228,6 +238,9 @@ class Pilot {
   double t_last_link_s() const { return t_last_link_; }
   double t_last_visual_s() const { return t_last_visual_; }
   const CycleOutput& last_output() const { return out_; }
+  /// The observer's external acceleration on the UAV in W [m/s^2] (zero before the first
+  /// odometry and thrust; held from the touchdown on).
+  const Eigen::Vector3d& disturbance_accel_w() const { return dob_.accel_w(); }
 
  protected:
   /// The method's parameters (as it adapts PilotParams).
@@ -241,6 +254,7 @@ class Pilot {
     double max_slack = 0.0;                       ///< largest state-bound slack of the QP
     const mpc::Trajectory* trajectory = nullptr;  ///< the plan (kPlanned, kFallback)
     double solve_us = kNaN;
+    Eigen::Vector3d disturbance_w = Eigen::Vector3d::Zero();  ///< the plan assumes it
   };
 
   virtual AddStatus on_add(const sensing::UsvGnssMeasurement& m) = 0;
@@ -299,6 +313,9 @@ class Pilot {
   long cycles_ = 0;
   double t_last_cycle_ = kNaN;
   int n_slow_prediction_ = 1;  ///< cycles per prediction in NAVIGATION
+  control::DisturbanceObserver dob_;
+  double thrust_n_ = kNaN;  ///< newest commanded collective thrust (TouchdownSample)
+  double t_thrust_ = kNaN;
   mpc::Trajectory hold_{};
   Eigen::Vector3d hold_start_w_ = Eigen::Vector3d::Zero();
   double hold_z_ = kNaN;

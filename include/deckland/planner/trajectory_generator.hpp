@@ -152,6 +152,9 @@ class TrajectoryGenerator {
   const PlannerParams& params() const { return params_; }
   const mission::LandingProfile& profile() const { return profile_; }
   const mpc::LandingMpc& mpc() const { return mpc_; }
+  /// The external acceleration on the UAV for the next plans [m/s^2] (offset-free MPC,
+  /// mpc::LandingMpc::set_disturbance).
+  void set_disturbance(const Eigen::Vector3d& accel_w) { mpc_.set_disturbance(accel_w); }
   const PlanOutput& last() const { return out_; }
 
  private:

@@ -23,6 +23,7 @@
 
 #include "deckland/baseline/mpc_ne_deck_estimator.hpp"
 #include "deckland/baseline/mpc_ne_planner.hpp"
+#include "deckland/control/disturbance_observer.hpp"
 #include "deckland/control/flight_controller.hpp"
 #include "deckland/estimation/usv_estimator.hpp"
 #include "deckland/mission/feasibility.hpp"
@@ -223,6 +224,9 @@ struct Scenario {
 
   /// Where each MPC solve starts (the x0 of eq. 19-21).
   PlanInit plan_init{};
+  /// The on-board estimate of the external acceleration on the UAV, fed to the MPC's
+  /// prediction (offset-free MPC; on by default, `planner.disturbance_observer.enabled`).
+  control::DisturbanceObserverParams disturbance_observer{};
 
   UavStart uav_start{};
   WorldRates rates{};

@@ -48,6 +48,18 @@ TEST(Se3Controller, DesiredForceIsPdPlusFeedforward) {
   EXPECT_LT((out.R_w_d.col(2) - expected.normalized()).norm(), 1e-12);
 }
 
+TEST(Se3Controller, AnExpectedDisturbanceLeavesTheFeedforward) {
+  // The planner expects a wind pushing +x at 1.5 m/s^2 and plans the kinematic motion
+  // (here: hover). The thrust makes a_ref - d: it leans into the wind by atan(1.5 / g).
+  Se3Controller c(no_integral());
+  c.set_disturbance(Eigen::Vector3d(1.5, 0.0, 0.0));
+  const Se3Output out = c.update(UavState{}, Reference{}, 0.01);
+  EXPECT_NEAR(out.f_d_w.x(), -3.5 * 1.5, 1e-9);
+  EXPECT_NEAR(out.f_d_w.z(), 3.5 * 9.81, 1e-9);
+  c.set_disturbance(Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN()));
+  EXPECT_NEAR(c.update(UavState{}, Reference{}, 0.01).f_d_w.x(), 0.0, 1e-12);  // NaN: none
+}
+
 TEST(Se3Controller, AttitudeFromThrustKeepsHeadingAsZyxYaw) {
   std::mt19937 gen(5);
   std::uniform_real_distribution<double> u(-1.0, 1.0);

@@ -5,6 +5,7 @@
 #include <limits>
 #include <random>
 
+#include "deckland/math/discretize.hpp"
 #include "deckland/math/rotation.hpp"
 #include "deckland/mpc/landing_mpc.hpp"
 #include "mpc_test_util.hpp"
@@ -302,6 +303,57 @@ TEST(LandingMpc, ClosedLoopOnItsOwnModelConvergesAndWarmStartHelps) {
   EXPECT_LT(run(true, it_warm), 0.02);
   EXPECT_LT(run(false, it_cold), 0.02);
   EXPECT_LE(it_warm, it_cold);
+}
+
+TEST(LandingMpc, AKnownDisturbanceIsRejectedWithoutOffset) {
+  // The plant is the MPC's own model plus a constant external acceleration d (a wind's drag
+  // on the UAV); the MPC told d (set_disturbance, offset-free MPC) holds the set-point,
+  // the one not told settles away from it. The plan stays kinematic: at the set-point its
+  // a_w is zero (the rotors' share, a_w - d, cancels d; the host's SE(3) subtracts d).
+  const Eigen::Vector3d d_w(1.5, -0.8, 0.3);
+  auto run = [&](bool told, Eigen::Vector3d& a_rotor) {
+    LandingMpc mpc(MpcParams{}, uav::UavParams{});
+    const auto& m = mpc.model();
+    Eigen::Matrix<double, math::kNx, 3> Ec = Eigen::Matrix<double, math::kNx, 3>::Zero();
+    Ec.block<3, 3>(idx::kVx, 0).setIdentity();
+    Eigen::Matrix<double, math::kNx, math::kNx> Ad;
+    Eigen::Matrix<double, math::kNx, 3> Ed;
+    math::discretize_zoh<math::kNx, 3>(mpc.linearisation().Ac, Ec, kStepS, Ad, Ed);
+    if (told) mpc.set_disturbance(d_w);
+    math::Vector12 x = math::Vector12::Zero();
+    x(idx::kZ) = 5.0;
+    x(idx::kYaw) = 0.7;  // the disturbance is in W, the model in the yaw frame
+    math::Vector12 r = x;
+    const Refs refs = constant_reference(r);
+    Eigen::Vector4d u = Eigen::Vector4d::Constant(mpc.u_hover());
+    WeightSet w = WeightSet::descent_table4();
+    w.q[idx::kVz].base = 1.0;
+    for (int c = 0; c < 150; ++c) {
+      const MpcResult res = mpc.solve(0.1 * c, x, u, refs, w, 4.0, true);
+      EXPECT_EQ(res.status, MpcStatus::kSolved);
+      u = res.u_first;
+      a_rotor = res.trajectory.samples[0].a_w;
+      const Eigen::Matrix3d Rz = math::rot_z(x(idx::kYaw));
+      math::Vector12 xy = x;
+      xy.segment<3>(idx::kX).setZero();
+      xy(idx::kYaw) = 0.0;
+      xy.segment<3>(idx::kVx) = Rz.transpose() * x.segment<3>(idx::kVx);
+      const math::Vector12 xn =
+          m.Ad * xy + m.Bd * (u.array() - mpc.u_hover()).matrix() + Ed * (Rz.transpose() * d_w);
+      math::Vector12 next = xn;
+      next.segment<3>(idx::kX) = x.segment<3>(idx::kX) + Rz * xn.segment<3>(idx::kX);
+      next.segment<3>(idx::kVx) = Rz * xn.segment<3>(idx::kVx);
+      next(idx::kYaw) = x(idx::kYaw) + xn(idx::kYaw);
+      x = next;
+    }
+    return (x.segment<3>(idx::kX) - r.segment<3>(idx::kX)).norm();
+  };
+  Eigen::Vector3d a_told, a_blind;
+  const double err_told = run(true, a_told);
+  const double err_blind = run(false, a_blind);
+  EXPECT_LT(err_told, 0.02);
+  EXPECT_GT(err_blind, 0.1);
+  EXPECT_LT(a_told.norm(), 0.05) << a_told.transpose();
 }
 
 }  // namespace
