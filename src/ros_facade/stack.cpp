@@ -45,6 +45,10 @@ struct Stack::Impl {
   std::deque<std::pair<double, double>> thrust_history;
   static constexpr std::size_t kHistory = 256;
 
+  /// The clock of the last cycle the pilot took (NaN before the first), and the restarts.
+  double t_last_cycle = kNaN;
+  long restarts = 0;
+
   explicit Impl(const Config& c)
       : config(c), loaded(detail::load(c)), context(detail::context(c, loaded.scenario)) {
     try {
@@ -54,6 +58,24 @@ struct Stack::Impl {
     }
     result.plan.reserve(mpc::kHorizon);
     result.deck_prediction.reserve(planner::kPredictionSamples);
+  }
+
+  /// A fresh pilot (make_pilot took this scenario at construction, so it does not throw
+  /// now), empty queues and histories.
+  void restart() {
+    pilot = sim::make_pilot(loaded.scenario);
+    odometry.clear();
+    ranges.clear();
+    uav_imu.clear();
+    fixes.clear();
+    velocities.clear();
+    usv_imu.clear();
+    tags.clear();
+    uvdar.clear();
+    odometry_history.clear();
+    thrust_history.clear();
+    t_last_cycle = kNaN;
+    ++restarts;
   }
 
   Verdict count(Verdict v) {
@@ -210,6 +232,11 @@ Verdict Stack::add_thrust(double stamp_s, double thrust_n, double now_s) {
 
 const CycleResult& Stack::cycle(double t_s, bool landing_requested, bool armed) {
   Impl& s = *impl_;
+  const bool restart = std::isfinite(t_s) && std::isfinite(s.t_last_cycle) &&
+                       std::abs(t_s - s.t_last_cycle) > s.config.max_clock_jump_s;
+  if (restart) s.restart();
+  // As the pilot takes a time: finite and not before its last.
+  if (std::isfinite(t_s) && !(t_s < s.t_last_cycle)) s.t_last_cycle = t_s;
   s.apply_queues();
   onboard::CycleInput in;
   in.t_s = t_s;
@@ -217,6 +244,8 @@ const CycleResult& Stack::cycle(double t_s, bool landing_requested, bool armed) 
   in.armed = armed;
   const onboard::CycleOutput& out = s.pilot->cycle(in);
   detail::fill(*s.pilot, out, s.result);
+  s.result.restarted = restart;
+  s.result.restarts = s.restarts;
   return s.result;
 }
 

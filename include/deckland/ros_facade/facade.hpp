@@ -174,6 +174,12 @@ struct Config {
   /// Messages stamped further from now than these are refused [s].
   double max_age_s = 1.0;
   double max_future_s = 0.1;
+  /// A cycle further than this from the previous one (the node's clock jumped: a wall clock
+  /// set by NTP or GNSS, a restarted or looped sim clock) restarts the Stack's on-board
+  /// stack, as a new node would start, and drops the messages queued before it: everything
+  /// it held is stale, and its estimator would otherwise propagate through the whole gap
+  /// step by step before the cycle returns (hours for a jump of days) [s].
+  double max_clock_jump_s = 5.0;
 };
 
 /// One sample of a plan: the MPC's state at t (mpc::TrajectorySample).
@@ -222,6 +228,9 @@ struct CycleResult {
   int aborted_landings = 0;
   double t_last_visual_s = 0.0, t_last_link_s = 0.0;  ///< NaN before the first
   long plans = 0, plan_fallbacks = 0;
+  /// This cycle restarted the on-board stack (Config::max_clock_jump_s); restarts so far.
+  bool restarted = false;
+  long restarts = 0;
 };
 
 /// The on-board stack of deckland_node. Not thread-safe: one thread adds and cycles.
@@ -250,7 +259,8 @@ class DECKLAND_ROS_API Stack {
   Verdict add_uav_imu(const Imu& m, double now_s);
   Verdict add_thrust(double stamp_s, double thrust_n, double now_s);
 
-  /// One mission cycle at the node's clock. Never throws.
+  /// One mission cycle at the node's clock. Never throws. A clock that jumped by more than
+  /// Config::max_clock_jump_s (either way) restarts the on-board stack first.
   const CycleResult& cycle(double t_s, bool landing_requested, bool armed);
 
   /// The mission rate the node's timer runs at (§5.3, Table 3) [Hz].

@@ -13,7 +13,7 @@
 namespace deckland_ros {
 
 /// ~config (the scenario YAML), ~set (a list of "key=value"), ~frames/*, ~origin/*,
-/// ~max_age_s, ~max_future_s.
+/// ~max_age_s, ~max_future_s, ~max_clock_jump_s.
 inline deckland::ros_facade::Config read_config(const ros::NodeHandle& pnh) {
   deckland::ros_facade::Config c;
   if (!pnh.getParam("config", c.scenario_path)) {
@@ -30,6 +30,7 @@ inline deckland::ros_facade::Config read_config(const ros::NodeHandle& pnh) {
   pnh.param("origin/altitude_m", c.origin_altitude_m, c.origin_altitude_m);
   pnh.param("max_age_s", c.max_age_s, c.max_age_s);
   pnh.param("max_future_s", c.max_future_s, c.max_future_s);
+  pnh.param("max_clock_jump_s", c.max_clock_jump_s, c.max_clock_jump_s);
   return c;
 }
 

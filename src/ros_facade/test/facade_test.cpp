@@ -224,6 +224,34 @@ TEST(RosFacadeStack, CycleTimesAreCheckedAndCounted) {
   EXPECT_EQ(s.verdict_counts()[static_cast<std::size_t>(Verdict::kNonFinite)], 1);
 }
 
+TEST(RosFacadeStack, AClockJumpRestartsTheOnBoardStack) {
+  Config c;
+  c.scenario_path = scenario("scenarios/paper/drift-moderate.yaml");
+  Stack s(c);
+  EXPECT_FALSE(s.cycle(10.0, false, false).restarted);
+  EXPECT_EQ(s.cycle(9.0, false, false).status, "time_went_backwards");  // within the limit
+  EXPECT_FALSE(s.cycle(10.0 + c.max_clock_jump_s, false, false).restarted);
+  ASSERT_EQ(s.add_uav_odometry(detail::to_message(context(), odometry(15.0)), 15.0),
+            Verdict::kAccepted);
+  EXPECT_EQ(s.cycle(15.01, false, false).status, "ok");
+  // A day later (a wall clock set by NTP): a fresh stack, without the odometry queued
+  // before the jump.
+  ASSERT_EQ(s.add_uav_odometry(detail::to_message(context(), odometry(15.02)), 15.02),
+            Verdict::kAccepted);
+  const CycleResult& r = s.cycle(86400.0, false, false);
+  EXPECT_TRUE(r.restarted);
+  EXPECT_EQ(r.restarts, 1);
+  EXPECT_EQ(r.status, "no_odometry");
+  EXPECT_FALSE(s.cycle(86400.02, false, false).restarted);
+  // Back to the start (a restarted sim clock): a fresh stack again, not a stack that ignores
+  // every cycle until the clock passes 86400 s.
+  const CycleResult& back = s.cycle(1.0, false, false);
+  EXPECT_TRUE(back.restarted);
+  EXPECT_EQ(back.restarts, 2);
+  EXPECT_EQ(back.status, "no_odometry");
+  EXPECT_EQ(s.cycle(1.02, false, false).restarts, 2);
+}
+
 /// A time through ROS: the sim's world time on a ROS clock 1000 s ahead, in integer
 /// nanoseconds, back to the library's seconds (the nodes' TimeBase).
 double through_ros(double t_s) {
