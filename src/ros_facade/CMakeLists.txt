@@ -15,7 +15,13 @@ target_link_libraries(deckland_ros_facade PRIVATE deckland::app ${DECKLAND_GEOGR
 set_target_properties(deckland_ros_facade PROPERTIES
   CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON EXPORT_NAME ros_facade
   VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
-target_link_options(deckland_ros_facade PRIVATE -Wl,--exclude-libs,ALL -Wl,--no-undefined)
+target_link_options(deckland_ros_facade PRIVATE -Wl,--exclude-libs,ALL)
+# Everything the library needs is linked in (--no-undefined), except in sanitizer builds:
+# clang links the sanitizers' runtime into executables only, so the library leaves its
+# symbols to the program that loads it.
+if(deckland_sanitize STREQUAL "")
+  target_link_options(deckland_ros_facade PRIVATE -Wl,--no-undefined)
+endif()
 install(TARGETS deckland_ros_facade EXPORT deckland-targets
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 
@@ -26,10 +32,20 @@ target_include_directories(deckland_ros_facade_cxx17_check PRIVATE ${PROJECT_SOU
 target_link_libraries(deckland_ros_facade_cxx17_check PRIVATE deckland_warnings)
 set_target_properties(deckland_ros_facade_cxx17_check PROPERTIES CXX_STANDARD 17)
 
+# The same sources as a static library with the internal headers (convert.hpp) and default
+# visibility, for what reaches the conversions directly: ros_facade_test and the fuzz target
+# ros_messages (fuzz/). Not installed; the shared library above stays the only product.
+if(DECKLAND_BUILD_TESTS OR DECKLAND_FUZZ)
+  add_library(deckland_ros_facade_internal STATIC ${DECKLAND_ROS_FACADE_SOURCES})
+  target_include_directories(deckland_ros_facade_internal PUBLIC ${PROJECT_SOURCE_DIR}/include
+                                                                 ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(deckland_ros_facade_internal PUBLIC deckland::app ${DECKLAND_GEOGRAPHICLIB}
+                                                     PRIVATE deckland_warnings)
+endif()
+
 file(GLOB DECKLAND_ROS_FACADE_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test/*_test.cpp)
 if(DECKLAND_ROS_FACADE_TESTS)
-  # The conversions are tested through the internal header, so the test links the modules too.
-  deckland_test(ros_facade_test SOURCES ${DECKLAND_ROS_FACADE_TESTS} ${DECKLAND_ROS_FACADE_SOURCES}
-                DEPS deckland::app ${DECKLAND_GEOGRAPHICLIB})
-  target_include_directories(ros_facade_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  # The conversions are tested through the internal header.
+  deckland_test(ros_facade_test SOURCES ${DECKLAND_ROS_FACADE_TESTS}
+                DEPS deckland_ros_facade_internal)
 endif()
