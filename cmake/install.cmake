@@ -25,11 +25,14 @@ install(FILES ${PROJECT_BINARY_DIR}/deckland-config.cmake
               ${PROJECT_SOURCE_DIR}/cmake/alglib_target.cmake
         DESTINATION ${DECKLAND_CMAKE_DIR})
 
-# The installed package, used by a program of its own (examples/plan_one_landing).
+# The installed package, used by a program of its own (examples/plan_one_landing). In a
+# sanitizer build the program is built with this build's compiler and sanitizers, whose
+# runtime the installed static libraries need.
 if(DECKLAND_BUILD_TESTS AND TARGET deckland)
   add_test(NAME install_consumer
            COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR}
                    -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DWORK_DIR=${PROJECT_BINARY_DIR}/install-consumer
+                   -DCXX=${CMAKE_CXX_COMPILER} -DSANITIZE=${deckland_sanitize}
                    -P ${PROJECT_SOURCE_DIR}/cmake/install_consumer_test.cmake)
   set_tests_properties(install_consumer PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE)
 endif()
