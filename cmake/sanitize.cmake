@@ -46,7 +46,9 @@ if(NOT deckland_sanitize STREQUAL "")
 endif()
 
 if(DECKLAND_FUZZ)
-  # Coverage instrumentation for libFuzzer in every library; the fuzz targets alone link
-  # libFuzzer itself (-fsanitize=fuzzer, fuzz/CMakeLists.txt).
-  add_compile_options(-fsanitize=fuzzer-no-link)
+  # Coverage instrumentation for libFuzzer in every library, except Eigen's kernels
+  # (fuzz_coverage_ignorelist.txt); the fuzz targets alone link libFuzzer itself
+  # (-fsanitize=fuzzer, fuzz/CMakeLists.txt).
+  add_compile_options(-fsanitize=fuzzer-no-link
+                      -fsanitize-coverage-ignorelist=${CMAKE_CURRENT_LIST_DIR}/fuzz_coverage_ignorelist.txt)
 endif()
