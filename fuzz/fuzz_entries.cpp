@@ -212,11 +212,12 @@ Outcome summary_json(std::string_view input) {
 }
 
 std::span<const Target> targets() {
-  static constexpr std::array<Target, 5> kTargets = {{{"scenario", &scenario},
-                                                      {"campaign", &campaign},
-                                                      {"deck_csv", &deck_csv},
-                                                      {"runs_csv", &runs_csv},
-                                                      {"summary_json", &summary_json}}};
+  static constexpr std::array<Target, 6> kTargets = {{{"scenario", &scenario, true},
+                                                      {"campaign", &campaign, true},
+                                                      {"deck_csv", &deck_csv, true},
+                                                      {"runs_csv", &runs_csv, true},
+                                                      {"summary_json", &summary_json, true},
+                                                      {"ros_messages", &ros_messages, false}}};
   return kTargets;
 }
 

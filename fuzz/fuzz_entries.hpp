@@ -2,8 +2,8 @@
 /// @file
 /// The entry points shared by the libFuzzer targets (fuzz/*_fuzz.cpp) and the fuzz-regression
 /// test (fuzz/fuzz_regression_test.cpp). Each feeds one input to one of the app's readers the
-/// way the CLI does, then runs the reader's consumers on what it read (README "Fuzzing and
-/// sanitizers").
+/// way the CLI does, then runs the reader's consumers on what it read; ros_messages feeds
+/// decoded messages to the ROS nodes' facade instead (README "Fuzzing and sanitizers").
 ///
 /// An input is either accepted or rejected with an expected error: app::ConfigError,
 /// std::invalid_argument, or a plain std::runtime_error, each with a message. Any other
@@ -44,9 +44,22 @@ Outcome runs_csv(std::string_view input);
 /// each on its own, on a directory with this summary.json and fuzz/corpus/runs_csv/tiny-runs.csv.
 Outcome summary_json(std::string_view input);
 
+/// ROS-shaped messages through the facade's on-board stack (ros_facade::Stack, as
+/// deckland_node feeds it) and through its conversions (src/ros_facade/convert.hpp) in both
+/// directions; the input's encoding is described in ros_messages_entry.cpp. Rejected when a
+/// message is refused at arrival (the error names the first and its verdict); a verdict
+/// outside the defined ones, a Stack whose verdict differs from its conversion's, verdict
+/// counts that do not add up to the messages, a cycle without a status or a new plan with
+/// non-finite samples throw std::logic_error (a finding, as is any exception).
+Outcome ros_messages(std::string_view input);
+
 struct Target {
   const char* name;  ///< as in fuzz/corpus/<name>/ and fuzz/regressions/<name>/
   Outcome (*run)(std::string_view input);
+  /// Whether each input of fuzz/regressions/<name>/ must be rejected (the readers: a
+  /// finding's input is a malformed file) or only run through without an exception
+  /// (ros_messages: a message sequence is not rejected as a whole, its messages are).
+  bool regressions_rejected = true;
 };
 /// Every target.
 std::span<const Target> targets();

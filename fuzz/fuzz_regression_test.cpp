@@ -1,7 +1,9 @@
 // Every input of fuzz/regressions/<target>/ (inputs that once crashed a fuzz target, or made
 // it throw an unexpected exception) through the target's entry point (fuzz_entries.hpp): each
 // must now be rejected with a clean error (app::ConfigError, std::invalid_argument or a plain
-// std::runtime_error, with a message), and nothing else may escape.
+// std::runtime_error, with a message), and nothing else may escape. For ros_messages
+// (Target::regressions_rejected false) each must run through without an exception, and a
+// rejection must name the refused message.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -49,8 +51,12 @@ TEST_P(FuzzRegression, EveryInputIsRejectedWithAMessage) {
     const std::string input = text.str();
     Outcome o;
     EXPECT_NO_THROW(o = target.run(input));
-    EXPECT_FALSE(o.accepted);
-    EXPECT_FALSE(o.error.empty());
+    if (target.regressions_rejected) {
+      EXPECT_FALSE(o.accepted);
+    }
+    if (!o.accepted) {
+      EXPECT_FALSE(o.error.empty());
+    }
   }
 }
 
