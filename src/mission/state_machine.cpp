@@ -218,6 +218,13 @@ bool MissionStateMachine::evaluate_transition(const MissionInput& in, Target& ta
       if (held(missed, t, p.landing_fail_debounce_s, pad_miss_since_)) {
         return go(State::kTracking, Reason::kPadMissed);
       }
+      // Below the cameras' view the pad is predicted: when that prediction grows uncertain
+      // (the boat's GNSS and IMU lost or too late), "pad missed" measures against an estimate
+      // that is itself wrong, so the covariance bound of the descent holds here too.
+      if (held(!(in.pad_position_cov_trace_m2 <= p.covariance_trace_exit_m2), t,
+               p.landing_fail_debounce_s, landing_fail_since_)) {
+        return go(State::kTracking, Reason::kCovarianceTooLarge);
+      }
       if (h > p.flare_exit_height_m) return go(State::kDescent, Reason::kAboveFlareHeight);
       return false;
     }

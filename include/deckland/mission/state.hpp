@@ -45,7 +45,7 @@ enum class Reason : std::uint8_t {
   kLandingConditions,       ///< Tracking stable -> Descent: all landing conditions held
   kPadTooFar,               ///< Descent -> Tracking: horizontal distance to the pad
   kPredictionInfeasible,    ///< Descent -> Tracking: predicted USV motion not feasible
-  kCovarianceTooLarge,      ///< Descent -> Tracking: pad position covariance
+  kCovarianceTooLarge,      ///< Descent/Flare -> Tracking: pad position covariance
   kMeasurementTimeout,      ///< Descent -> Tracking: no new visual measurement
   kFlareHeightReached,      ///< Descent -> Flare
   kAboveFlareHeight,        ///< Flare -> Descent: the deck fell away (hysteresis)

@@ -124,6 +124,22 @@ TEST(FallbackFlare, PadMissed) {
   EXPECT_EQ(o.phase, Phase::kFollow);
 }
 
+TEST(FallbackFlare, AnUncertainPredictionAbortsAfterTheDebounce) {
+  Harness h;
+  h.drive_to(State::kFlare);
+  // Covariance between the entry (0.1) and exit (0.25) bounds: the flare goes on.
+  h.run_no_transition(1.0,
+                      with(kFlaring, [](MissionInput& in) { in.pad_position_cov_trace_m2 = 0.2; }));
+  const double t0 = h.t();
+  const MissionOutput o = h.run_until_transition(
+      1.0, with(kFlaring, [](MissionInput& in) { in.pad_position_cov_trace_m2 = 0.4; }));
+  ASSERT_TRUE(o.transitioned);
+  EXPECT_EQ(o.state, State::kTracking);
+  EXPECT_EQ(o.event.reason, Reason::kCovarianceTooLarge);
+  EXPECT_NEAR(o.event.t_s - t0, h.params.landing_fail_debounce_s, 1e-9);
+  EXPECT_EQ(h.sm.aborted_landings(), 1);
+}
+
 TEST(FallbackFlare, PadMissCheckedOnlyBelowItsHeight) {
   MissionParams p;
   p.flare_miss_height_m = 0.4;
