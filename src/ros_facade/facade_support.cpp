@@ -109,6 +109,7 @@ void fill(const onboard::Pilot& pilot, const onboard::CycleOutput& out, CycleRes
                     static_cast<int>(e.reason)};
   }
   r.new_plan = out.trajectory != nullptr;
+  r.disturbance_accel = vec(out.disturbance_accel_w);
   r.plan.clear();
   if (out.trajectory != nullptr) {
     for (int k = 0; k < out.trajectory->size; ++k) {

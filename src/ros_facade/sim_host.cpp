@@ -121,6 +121,7 @@ class RemotePort final : public sim::PilotPort {
     }
     out_.trajectory = nullptr;
     out_.solve_us = r.solve_us;
+    out_.disturbance_accel_w = vec(r.disturbance_accel);
     if (r.new_plan && !r.plan.empty()) {
       plan_.size = 0;
       for (const PlanPoint& p : r.plan) {

@@ -216,6 +216,9 @@ struct CycleResult {
   Transition transition;
   bool new_plan = false;
   std::vector<PlanPoint> plan;  ///< the new plan (empty without one)
+  /// The external acceleration on the UAV the plan assumes, in W [m/s^2] (offset-free MPC):
+  /// the tracker subtracts it from the plan's acceleration in its thrust feed-forward.
+  Vec3 disturbance_accel{0.0, 0.0, 0.0};
   std::string plan_status, mpc_status;
   int plan_status_id = 0, mpc_status_id = 0;  ///< planner::PlanStatus, mpc::MpcStatus
   int qp_iterations = 0;

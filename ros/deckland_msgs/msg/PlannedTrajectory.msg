@@ -3,3 +3,6 @@
 # the same positions and headings for the MRS control manager.
 std_msgs/Header header
 deckland_msgs/PlanSample[] samples
+# The external acceleration on the UAV the plan assumes, in the world frame [m/s^2]
+# (offset-free MPC): a tracker that feeds the samples' acceleration forward subtracts it.
+geometry_msgs/Vector3 disturbance_accel

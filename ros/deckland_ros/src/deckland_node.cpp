@@ -181,6 +181,7 @@ class DecklandNode {
     traj.dt = r.plan.size() > 1 ? r.plan[1].t_s - r.plan[0].t_s : 0.1;
     deckland_msgs::PlannedTrajectory planned;
     planned.header = traj.header;
+    planned.disturbance_accel = vector(r.disturbance_accel);
     nav_msgs::Path path;
     path.header = traj.header;
     for (const df::PlanPoint& p : r.plan) {

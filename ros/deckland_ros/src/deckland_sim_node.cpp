@@ -285,6 +285,7 @@ class SimNode {
                     s.transition_reason_id};
     r.new_plan = s.new_plan;
     if (s.new_plan) {
+      r.disturbance_accel = from_ros(planned_.disturbance_accel);
       for (const auto& p : planned_.samples) {
         r.plan.push_back({seconds(tb_, p.stamp), from_ros(p.position), from_ros(p.velocity),
                           from_ros(p.acceleration), from_ros(p.euler), from_ros(p.euler_rate),
