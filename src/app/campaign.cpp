@@ -3,17 +3,41 @@
 #include <fmt/format.h>
 #include <yaml-cpp/yaml.h>
 
+#include <sys/resource.h>
+
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <mutex>
+#include <string>
 
 #include "deckland/app/simulate.hpp"
 #include "deckland/sim/world.hpp"
 
 namespace deckland::app {
 namespace {
+
+/// After this many landings a campaign samples its resident memory (summary.json resources).
+constexpr int kRssSampleAfter = 100;
+
+/// The process's resident set now [KiB] (Linux /proc/self/status VmRSS; -1 elsewhere).
+long resident_kib() {
+  std::ifstream in("/proc/self/status");
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.rfind("VmRSS:", 0) == 0) return std::strtol(line.c_str() + 6, nullptr, 10);
+  }
+  return -1;
+}
+
+/// The process's peak resident set [KiB] (getrusage; Linux reports KiB).
+long peak_resident_kib() {
+  rusage u{};
+  return getrusage(RUSAGE_SELF, &u) == 0 ? u.ru_maxrss : -1;
+}
 
 /// A YAML node as one line of flow YAML, the value side of an override.
 std::string flow_yaml(const YAML::Node& n) {
@@ -160,13 +184,16 @@ nlohmann::json run_campaign(const CampaignSpec& spec, const CampaignOptions& opt
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   };
   const int total = static_cast<int>(todo.size());
-  std::function<void(int)> progress;
-  if (options.progress) {
-    progress = [&](int done) {
-      std::fputs(progress_line(done, total, elapsed()).c_str(), stderr);
-      if (done == total) std::fputs("\n", stderr);
-    };
-  }
+  // The process's resident memory after the first kRssSampleAfter landings and at the end
+  // (bench/soak checks that it does not grow with the number of landings).
+  long rss_after_first_kib = -1;
+  const int rss_sample_at = std::min(kRssSampleAfter, total);
+  const std::function<void(int)> progress = [&](int done) {
+    if (done == rss_sample_at) rss_after_first_kib = resident_kib();
+    if (!options.progress) return;
+    std::fputs(progress_line(done, total, elapsed()).c_str(), stderr);
+    if (done == total) std::fputs("\n", stderr);
+  };
   run_parallel(
       options.jobs, total,
       [&](int k) {
@@ -192,6 +219,15 @@ nlohmann::json run_campaign(const CampaignSpec& spec, const CampaignOptions& opt
     meta.extra["shard"] = fmt::format("{}/{}", options.shard.k, options.shard.n);
   }
   if (!spec.description.empty()) meta.extra["description"] = spec.description;
+  meta.extra["resources"] = {
+      {"rss_kib_after_first",
+       rss_after_first_kib < 0 ? nlohmann::json() : nlohmann::json(rss_after_first_kib)},
+      {"first_landings", rss_sample_at},
+      {"rss_kib_end", resident_kib() < 0 ? nlohmann::json() : nlohmann::json(resident_kib())},
+      {"rss_kib_peak", peak_resident_kib()},
+      {"measured",
+       "VmRSS of /proc/self/status after the first landings and after the last; "
+       "peak: getrusage ru_maxrss"}};
 
   fs::create_directories(options.out_dir);
   write_runs_csv((fs::path(options.out_dir) / "runs.csv").string(), records);

@@ -407,6 +407,7 @@ nlohmann::json merge_campaign_dirs(const std::vector<std::string>& dirs,
   std::vector<RunRecord> runs;
   std::set<std::pair<int, int>> seen;
   double wall_max = 0.0, wall_sum = 0.0;
+  nlohmann::json shard_resources = nlohmann::json::array();
   for (std::size_t i = 0; i < dirs.size(); ++i) {
     const std::string summary = (fs::path(dirs[i]) / "summary.json").string();
     CampaignMeta meta = read_campaign_meta(summary);
@@ -420,6 +421,9 @@ nlohmann::json merge_campaign_dirs(const std::vector<std::string>& dirs,
     }
     wall_max = std::max(wall_max, meta.wall_s);
     wall_sum += meta.wall_s;
+    // Each shard's process memory (campaign.cpp "resources"), kept per shard.
+    shard_resources.push_back(meta.extra.contains("resources") ? meta.extra["resources"]
+                                                               : nlohmann::json());
     for (auto& r : read_runs_csv((fs::path(dirs[i]) / "runs.csv").string())) {
       if (!seen.insert({r.group_index, r.run_index}).second) {
         throw ConfigError(fmt::format("{}: run {} of group '{}' appears in more than one shard",
@@ -430,6 +434,8 @@ nlohmann::json merge_campaign_dirs(const std::vector<std::string>& dirs,
   }
   merged.wall_s = wall_max;
   merged.extra.erase("shard");
+  merged.extra.erase("resources");
+  merged.extra["shard_resources"] = shard_resources;
   merged.extra["merged_from"] = dirs;
   merged.extra["shards_wall_s_sum"] = wall_sum;
   fs::create_directories(out_dir);
