@@ -90,6 +90,15 @@ TEST(Campaign, RunsCsvIsIdenticalForAnyJobsAndShards) {
       {(dir / "shard1").string(), (dir / "shard2").string()}, (dir / "merged").string());
   EXPECT_EQ(csv1, read_text(dir / "merged" / "runs.csv"));
   EXPECT_FALSE(merged.contains("shard"));
+  // The process's memory: sampled after the first min(100, runs) landings and at the end
+  // (bench/soak checks their ratio); a merge keeps each shard's.
+  const nlohmann::json& res = s1["resources"];
+  EXPECT_EQ(res["first_landings"], 4);
+  EXPECT_GT(res["rss_kib_after_first"].get<long>(), 1000);
+  EXPECT_GE(res["rss_kib_peak"].get<long>(), res["rss_kib_end"].get<long>());
+  EXPECT_FALSE(merged.contains("resources"));
+  ASSERT_EQ(merged["shard_resources"].size(), 2u);
+  EXPECT_EQ(merged["shard_resources"][1]["first_landings"], 2);
 
   // The runs really differ (seeds, and the boat heading drawn from them), so equal files
   // are not equal by accident.
