@@ -94,8 +94,7 @@ std::size_t outcome_rank(const std::string& name) {
 
 void sort_outcomes(std::vector<std::pair<std::string, int>>& counts) {
   std::sort(counts.begin(), counts.end(), [](const auto& a, const auto& b) {
-    const std::size_t ra = outcome_rank(a.first), rb = outcome_rank(b.first);
-    return ra != rb ? ra < rb : a.first < b.first;
+    return outcome_rank(a.first) < outcome_rank(b.first);
   });
 }
 
@@ -158,6 +157,16 @@ Report build_report(const std::string& dir) {
     }
     ReportGroup& g = per[static_cast<std::size_t>(r.group_index)];
     ++g.runs;
+    if (outcome_rank(r.outcome) == kOutcomeOrder.size()) {
+      std::string names;
+      for (const char* o : kOutcomeOrder) {
+        names += names.empty() ? "" : "|";
+        names += o;
+      }
+      throw ConfigError(
+          fmt::format("{}: run {} of group '{}': outcome: expected one of {}, got '{}'", runs_path,
+                      r.run_index, r.group, names, r.outcome));
+    }
     count_outcome(g.outcomes, r.outcome);
     g.successes += r.success ? 1 : 0;
     // A count: a value that is not a non-negative integer a run can reach is a malformed

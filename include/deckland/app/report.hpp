@@ -38,8 +38,8 @@ struct ReportGroup {
   SummaryStats vertical_impact_velocity_mps{};
   SummaryStats roll_error_deg{};
   SummaryStats pitch_error_deg{};
-  /// Runs per outcome (runs.csv "outcome"), in kOutcomeOrder, then any other name
-  /// alphabetically; outcomes no run had are left out.
+  /// Runs per outcome (runs.csv "outcome"), in kOutcomeOrder; outcomes no run had are left
+  /// out. A name outside kOutcomeOrder is a malformed runs.csv (build_report throws).
   std::vector<std::pair<std::string, int>> outcomes;
   int failures() const { return runs - successes; }
   double success_rate() const;  ///< NaN without runs

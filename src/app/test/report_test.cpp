@@ -157,6 +157,44 @@ TEST(Report, JsonSchemaAndNulls) {
   EXPECT_EQ(nlohmann::json::parse(j.dump())["schema"], "deckland.report.v1");
 }
 
+TEST(Report, RunsPerOutcomeInAllThreeForms) {
+  const Report rep = build_report(write_fixture("outcomes").string());
+  // Group 1: one success, one impact too fast, one time limit, in kOutcomeOrder.
+  const auto& ne = rep.groups[1].outcomes;
+  ASSERT_EQ(ne.size(), 3u);
+  EXPECT_EQ(ne[0], (std::pair<std::string, int>{"success", 1}));
+  EXPECT_EQ(ne[1], (std::pair<std::string, int>{"time_limit", 1}));
+  EXPECT_EQ(ne[2], (std::pair<std::string, int>{"impact_too_fast", 1}));
+  const std::string md = format_report_markdown(rep);
+  EXPECT_NE(md.find("| setup | method | runs | success | time_limit | impact_too_fast |"),
+            std::string::npos)
+      << md;
+  EXPECT_NE(md.find("| a0.5-T5 | mpc-ne | 3 | 1 | 1 | 1 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| a0.8-T8 | mpc-ne | 1 | 0 | 1 | 0 |"), std::string::npos) << md;
+  const nlohmann::json j = report_json(rep);
+  EXPECT_EQ(j["setups"][0]["methods"][1]["outcomes"]["impact_too_fast"], 1);
+  EXPECT_FALSE(j["setups"][0]["methods"][0]["outcomes"].contains("time_limit"));
+  // An outcome deckland does not write is a malformed runs.csv, named (a fuzz finding: its
+  // bytes were not UTF-8 and broke the JSON).
+  const fs::path bad = test_dir("bad_outcome");
+  CampaignMeta meta;
+  meta.campaign = "cmp";
+  meta.groups = {{"g", "mpc-faa"}};
+  std::vector<RunRecord> runs{run(0, "g", "mpc-faa", 0, true, true, 0.1, 0.5, 1.0, -1.0, 10, 0)};
+  runs[0].outcome = "gremlins";
+  write_runs_csv((bad / "runs.csv").string(), runs);
+  std::ofstream(bad / "summary.json") << summarize_campaign(meta, runs).dump(2) << '\n';
+  try {
+    build_report(bad.string());
+    FAIL() << "no error for an unknown outcome";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("outcome: expected one of success|safe_abort|"),
+              std::string::npos)
+        << e.what();
+    EXPECT_NE(std::string(e.what()).find("got 'gremlins'"), std::string::npos) << e.what();
+  }
+}
+
 TEST(Report, ErrorsNameTheFile) {
   const fs::path missing = fs::path(testing::TempDir()) / "deckland_report_test" / "nope";
   fs::remove_all(missing);
