@@ -59,42 +59,15 @@ constexpr int kMaxCycles = 48;
 constexpr int kMaxMessages = 512;
 constexpr double kMaxClockTravelS = 60.0;
 
-constexpr std::array<double, 36> kEdgeValues = {0.0,
-                                                -0.0,
-                                                1.0,
-                                                -1.0,
-                                                kNaN,
-                                                -kNaN,
-                                                kInf,
-                                                -kInf,
-                                                kMax,
-                                                -kMax,
-                                                std::numeric_limits<double>::min(),
-                                                std::numeric_limits<double>::denorm_min(),
-                                                1e-300,
-                                                1e300,
-                                                -1e300,
-                                                1e15,
-                                                -1e15,
-                                                4e9,
-                                                -4e9,
-                                                9.3e18,
-                                                -9.3e18,
-                                                1e-9,
-                                                0.5,
-                                                2.0,
-                                                9.81,
-                                                -9.81,
-                                                1.0 + 1e-3,
-                                                1.0 - 1e-3,
-                                                1.0011,
-                                                0.9989,
-                                                90.0,
-                                                -90.0,
-                                                180.0,
-                                                90.0000001,
-                                                -180.0000001,
-                                                3.141592653589793};
+/// value()'s table of edge values (make_ros_messages_corpus.py names some by index).
+// clang-format off
+constexpr std::array<double, 36> kEdgeValues = {
+    0.0, -0.0, 1.0, -1.0, kNaN, -kNaN, kInf, -kInf, kMax, -kMax,
+    std::numeric_limits<double>::min(), std::numeric_limits<double>::denorm_min(),
+    1e-300, 1e300, -1e300, 1e15, -1e15, 4e9, -4e9, 9.3e18, -9.3e18, 1e-9, 0.5, 2.0,
+    9.81, -9.81, 1.0 + 1e-3, 1.0 - 1e-3, 1.0011, 0.9989,  // about the unit quaternion's 1e-3
+    90.0, -90.0, 180.0, 90.0000001, -180.0000001, 3.141592653589793};
+// clang-format on
 
 /// The input as a stream; reads past its end give zeros.
 class Input {
