@@ -465,7 +465,10 @@ QpInfo DualActiveSetSolver<Nv, Nc>::solve(const Problem& qp, VectorV& x) {
       w_ = mp_;
       w_.noalias() -= M_.leftCols(q) * r;
       const double w2 = w_.squaredNorm();
-      const bool dependent = !(std::sqrt(w2) > settings_.dependence_tol * mp_norm);
+      // A full working set spans R^Nv, so p's normal depends on it whatever rounding says
+      // (a fuzzed, badly scaled problem once left w2 above the tolerance there, and append()
+      // wrote past the factors).
+      const bool dependent = q >= Nv || !(std::sqrt(w2) > settings_.dependence_tol * mp_norm);
       // Largest dual step that keeps the active inequality multipliers >= 0.
       double t1 = kInf;
       int blocking = -1;
