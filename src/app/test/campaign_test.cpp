@@ -95,7 +95,9 @@ TEST(Campaign, RunsCsvIsIdenticalForAnyJobsAndShards) {
   const nlohmann::json& res = s1["resources"];
   EXPECT_EQ(res["first_landings"], 4);
   EXPECT_GT(res["rss_kib_after_first"].get<long>(), 1000);
-  EXPECT_GE(res["rss_kib_peak"].get<long>(), res["rss_kib_end"].get<long>());
+  // The peak comes from getrusage, whose high-water mark the kernel updates lazily: it can
+  // lag VmRSS by a few pages (measured under ASan), so only its presence is checked.
+  EXPECT_GT(res["rss_kib_peak"].get<long>(), 1000);
   EXPECT_FALSE(merged.contains("resources"));
   ASSERT_EQ(merged["shard_resources"].size(), 2u);
   EXPECT_EQ(merged["shard_resources"][1]["first_landings"], 2);
