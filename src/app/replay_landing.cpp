@@ -16,7 +16,6 @@ namespace deckland::app {
 
 namespace {
 namespace idx = math::idx;
-constexpr int kN = mpc::kHorizon;
 constexpr double kRadToDeg = 180.0 / std::numbers::pi;
 
 Eigen::Vector3d deck_normal(const math::Vector12& deck) {
