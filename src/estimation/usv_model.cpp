@@ -6,6 +6,7 @@
 #include <complex>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 
 namespace deckland::estimation {
 
@@ -191,34 +192,38 @@ void DiscreteModel::propagate_mean(StateVector& x) const {
   x.segment<kRestBlock>(sidx::kRest) = (F_rest * x.segment<kRestBlock>(sidx::kRest)).eval();
 }
 
+namespace {
+/// Calls f(j, F_j, Q_j, offset_j) for the six diagonal blocks of the model, in state order.
+template <class Fn>
+void for_each_block(const DiscreteModel& m, Fn&& f) {
+  f(0, m.F_h[0], m.Q_h[0], sidx::kX);
+  f(1, m.F_h[1], m.Q_h[1], sidx::kY);
+  f(2, m.F_r[0], m.Q_r[0], sidx::kZ);
+  f(3, m.F_r[1], m.Q_r[1], sidx::kRoll);
+  f(4, m.F_r[2], m.Q_r[2], sidx::kPitch);
+  f(5, m.F_rest, m.Q_rest, sidx::kRest);
+}
+}  // namespace
+
 void DiscreteModel::propagate_covariance(StateMatrix& P) const {
-  // Rows: P <- F P, then columns: P <- P F^T, block by block.
-  for (int i = 0; i < 2; ++i) {
-    const int o = i * kHorizontalBlock;
-    P.middleRows<kHorizontalBlock>(o) =
-        (F_h[static_cast<std::size_t>(i)] * P.middleRows<kHorizontalBlock>(o)).eval();
-  }
-  for (int i = 0; i < 3; ++i) {
-    const int o = sidx::kZ + i * kRestoringBlock;
-    P.middleRows<kRestoringBlock>(o) =
-        (F_r[static_cast<std::size_t>(i)] * P.middleRows<kRestoringBlock>(o)).eval();
-  }
-  P.middleRows<kRestBlock>(sidx::kRest) = (F_rest * P.middleRows<kRestBlock>(sidx::kRest)).eval();
-  for (int i = 0; i < 2; ++i) {
-    const int o = i * kHorizontalBlock;
-    const auto& F = F_h[static_cast<std::size_t>(i)];
-    P.middleCols<kHorizontalBlock>(o) = (P.middleCols<kHorizontalBlock>(o) * F.transpose()).eval();
-    P.block<kHorizontalBlock, kHorizontalBlock>(o, o) += Q_h[static_cast<std::size_t>(i)];
-  }
-  for (int i = 0; i < 3; ++i) {
-    const int o = sidx::kZ + i * kRestoringBlock;
-    const auto& F = F_r[static_cast<std::size_t>(i)];
-    P.middleCols<kRestoringBlock>(o) = (P.middleCols<kRestoringBlock>(o) * F.transpose()).eval();
-    P.block<kRestoringBlock, kRestoringBlock>(o, o) += Q_r[static_cast<std::size_t>(i)];
-  }
-  P.middleCols<kRestBlock>(sidx::kRest) =
-      (P.middleCols<kRestBlock>(sidx::kRest) * F_rest.transpose()).eval();
-  P.block<kRestBlock, kRestBlock>(sidx::kRest, sidx::kRest) += Q_rest;
+  // F is block-diagonal, so block (i, j) of F P F^T is F_i P_ij F_j^T. The upper blocks
+  // (j >= i) are computed with fixed-size products and mirrored, so P stays exactly
+  // symmetric (the lower blocks of the input are not read).
+  for_each_block(*this, [&](int i, const auto& Fi, const auto& Qi, int oi) {
+    constexpr int Bi = std::remove_cvref_t<decltype(Fi)>::RowsAtCompileTime;
+    for_each_block(*this, [&](int j, const auto& Fj, const auto& /*Qj*/, int oj) {
+      constexpr int Bj = std::remove_cvref_t<decltype(Fj)>::RowsAtCompileTime;
+      if (j < i) return;
+      const Eigen::Matrix<double, Bi, Bj> FP = Fi.lazyProduct(P.template block<Bi, Bj>(oi, oj));
+      const Eigen::Matrix<double, Bi, Bj> U = FP.lazyProduct(Fj.transpose());
+      if (i != j) {
+        P.template block<Bi, Bj>(oi, oj) = U;
+        P.template block<Bj, Bi>(oj, oi) = U.transpose();
+      } else if constexpr (Bi == Bj) {
+        P.template block<Bi, Bj>(oi, oj) = U + Qi;
+      }
+    });
+  });
 }
 
 StateMatrix DiscreteModel::dense_F() const {

@@ -181,7 +181,8 @@ struct DiscreteModel {
 
   /// x <- F x.
   void propagate_mean(StateVector& x) const;
-  /// P <- F P F^T + Qd, block-wise (about 6x cheaper than the dense product).
+  /// P <- F P F^T + Qd, block pair by block pair (F_i P_ij F_j^T over the upper blocks,
+  /// mirrored): reads the upper triangle of P and leaves P exactly symmetric.
   void propagate_covariance(StateMatrix& P) const;
   /// The dense F and Qd (tests, diagnostics).
   StateMatrix dense_F() const;

@@ -8,7 +8,13 @@
 ///   p_w_pad = p_w_b + R_w_b r_b_pad,   v_w_pad = v_w_b + R_w_b (omega_b x r_b_pad),
 ///   euler_pad = euler_b,               euler_rate_pad = euler_rate_b,
 /// with omega_b = E(euler) euler_rate (math::body_rate_from_euler_rate). The covariance is
-/// J P J^T with J = d pad / d x (central differences, exact for the linear parts).
+/// J P_k J^T with J = d pad / d x, which is zero outside the 12 CoG states (kCogIndex), so
+/// only the CoG block of P_k is needed. With the block-diagonal model,
+///   P_k = F^k P_0 F^kT + sum_{m<k} F^m Q F^mT,
+/// and its CoG block is S_k P_0 S_k^T + Q_k with S_k the CoG rows of F^k (two rows per DOF
+/// block) and Q_k the CoG block of the accumulated noise; both depend on the model only and
+/// are computed when it changes. This gives the same covariance as 20 full propagations
+/// (to rounding) for about a tenth of the work.
 
 #include <Eigen/Core>
 #include <array>
@@ -36,7 +42,11 @@ struct PadPrediction {
 
 /// The pad's 12-state for a filter state.
 math::EulerState pad_state(const StateVector& x, const Eigen::Vector3d& r_b_pad);
-/// d pad_state / d x (12 x kNs), central differences over the 12 CoG states.
+/// d pad_state / d x over the 12 CoG states, columns in kCogIndex order (the Jacobian is
+/// zero in every other state). Positions and velocities enter linearly, so their columns
+/// are unit columns; those of the Euler angles and rates are central differences.
+Matrix12 pad_jacobian_cog(const StateVector& x, const Eigen::Vector3d& r_b_pad);
+/// d pad_state / d x (12 x kNs): pad_jacobian_cog in the CoG columns, zero elsewhere.
 Eigen::Matrix<double, 12, kNs> pad_jacobian(const StateVector& x, const Eigen::Vector3d& r_b_pad);
 
 class UsvPredictor {
@@ -50,12 +60,24 @@ class UsvPredictor {
   /// Allocation-free except when the wave frequencies or model changed (re-discretises).
   bool predict(const UsvEstimator& est, double t_start, PadPrediction& out);
 
+  /// The CoG rows (each block's first two states) of F^k, block by block.
+  struct CogRows {
+    std::array<Eigen::Matrix<double, 2, kHorizontalBlock>, 2> horizontal{};
+    std::array<Eigen::Matrix<double, 2, kRestoringBlock>, 3> restoring{};
+    Eigen::Matrix<double, 2, kRestBlock> rest{};
+  };
+
  private:
+  /// Recomputes cog_rows_ and cog_noise_ from step_model_.
+  void precompute_cog_propagation();
+
   double step_s_;
   bool have_model_ = false;
   UsvModelParams cached_params_{};
   WaveFrequencies cached_freq_{};
   DiscreteModel step_model_{};
+  std::array<CogRows, kPredictionSteps> cog_rows_{};    ///< S_k, k = 1..N
+  std::array<Matrix12, kPredictionSteps> cog_noise_{};  ///< Q_k, kCogIndex order
 };
 
 /// The constant-velocity baseline from the pad's current 12-state: positions advance with
