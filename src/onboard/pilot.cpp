@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <array>
+#include <chrono>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -172,17 +173,26 @@ bool Pilot::prediction_feasible() const {
 }
 
 const CycleOutput& Pilot::cycle(const CycleInput& in) {
+  const auto t_start = std::chrono::steady_clock::now();
+  run_cycle(in);
+  out_.cycle_us =
+      std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t_start).count();
+  timings_.record(out_.phase, out_.solve_us, out_.cycle_us);
+  return out_;
+}
+
+void Pilot::run_cycle(const CycleInput& in) {
   out_.trajectory = nullptr;
   out_.solve_us = kNaN;
   out_.transitioned = false;
   const double t = in.t_s;
   if (!std::isfinite(t)) {
     out_.status = CycleStatus::kInvalidTime;
-    return out_;
+    return;
   }
   if (cycles_ > 0 && t < t_last_cycle_) {
     out_.status = CycleStatus::kTimeWentBackwards;
-    return out_;
+    return;
   }
   t_last_cycle_ = t;
   on_feed(t);
@@ -229,12 +239,12 @@ const CycleOutput& Pilot::cycle(const CycleInput& in) {
   if (!have_odom_) {
     out_.status = CycleStatus::kNoOdometry;
     out_.plan = plan_summary();
-    return out_;
+    return;
   }
   if (out_.state == mission::State::kAborted) {
     hold(t, x, mo.transitioned || std::isnan(hold_t0_));
     out_.plan = plan_summary();
-    return out_;
+    return;
   }
   planner::UavPlanState ps;
   ps.t_s = t;
@@ -246,7 +256,6 @@ const CycleOutput& Pilot::cycle(const CycleInput& in) {
     out_.disturbance_accel_w = step.disturbance_w;
   }
   out_.plan = plan_summary();
-  return out_;
 }
 
 bool Pilot::hand_over(const PlanStep& step) {

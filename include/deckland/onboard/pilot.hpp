@@ -44,6 +44,7 @@
 #include "deckland/mission/state_machine.hpp"
 #include "deckland/mission/touchdown_detector.hpp"
 #include "deckland/mpc/trajectory.hpp"
+#include "deckland/onboard/cycle_timing.hpp"
 #include "deckland/planner/deck_prediction.hpp"
 #include "deckland/planner/trajectory_generator.hpp"
 #include "deckland/sensing/measurements.hpp"
@@ -138,6 +139,9 @@ struct CycleOutput {
   /// Wall-clock time of the planner solve behind `trajectory` (steady_clock around the
   /// reference and the MPC); NaN without a new plan [us].
   double solve_us = kNaN;
+  /// Wall-clock time of this whole cycle (steady_clock from the call to the return: the
+  /// estimator's updates, the prediction, the state machine and the planner) [us].
+  double cycle_us = kNaN;
   bool deck_prediction_valid = false;
   /// The external acceleration on the UAV that `trajectory` assumes [m/s^2] (offset-free
   /// MPC, control/disturbance_observer.hpp): the host's position controller subtracts it
@@ -226,6 +230,8 @@ class Pilot {
 
   /// Counters so far (the estimator's are summed when asked).
   PilotCounters counters() const;
+  /// Every cycle's and every planner solve's wall-clock time so far (cycle_timing.hpp).
+  const CycleTimings& timings() const { return timings_; }
   const PilotParams& params() const { return params_; }
   /// The profile this pilot flies (PilotParams::landing as the method adapts it).
   const mission::LandingProfile& landing_profile() const { return params_.landing; }
@@ -289,6 +295,8 @@ class Pilot {
   PilotCounters& own_counters() { return counters_; }
 
  private:
+  /// cycle() without its timing.
+  void run_cycle(const CycleInput& in);
   /// Counts a planning cycle and hands a new plan over.
   bool hand_over(const PlanStep& step);
   /// Aborted: the safe hold. On entry the hold point is the UAV's position, raised to at
@@ -309,6 +317,7 @@ class Pilot {
   double t_last_visual_ = kNaN;
   mpc::Trajectory last_plan_{};
   PilotCounters counters_{};
+  CycleTimings timings_{};
   CycleOutput out_{};
   long cycles_ = 0;
   double t_last_cycle_ = kNaN;
