@@ -11,10 +11,12 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <mutex>
 #include <string>
 
 #include "deckland/app/simulate.hpp"
+#include "deckland/app/timing_json.hpp"
 #include "deckland/sim/world.hpp"
 
 namespace deckland::app {
@@ -160,11 +162,13 @@ CampaignSpec load_campaign(const std::string& path, const std::optional<int>& ru
   return spec;
 }
 
-RunRecord run_campaign_run(const CampaignSpec& spec, int group_index, int run_index) {
+RunRecord run_campaign_run(const CampaignSpec& spec, int group_index, int run_index,
+                           onboard::CycleTimings* timings) {
   const CampaignGroup& g = spec.groups.at(static_cast<std::size_t>(group_index));
   const std::uint64_t seed = derive_seed(spec.seed, group_index, run_index);
   const LoadedScenario loaded = load_scenario(g.source, seed);
   const sim::RunResult result = sim::run_landing(loaded.scenario, seed, nullptr);
+  if (timings != nullptr) timings->merge(result.timings);
   return run_record(result, g.name, g.method, group_index, run_index);
 }
 
@@ -194,11 +198,18 @@ nlohmann::json run_campaign(const CampaignSpec& spec, const CampaignOptions& opt
     std::fputs(progress_line(done, total, elapsed()).c_str(), stderr);
     if (done == total) std::fputs("\n", stderr);
   };
+  // The on-board timings per group: each run's are merged in under the lock (a few
+  // thousand additions per landing; the histograms are far too big to keep per run).
+  std::vector<onboard::CycleTimings> group_timings(spec.groups.size());
+  std::mutex timings_mutex;
   run_parallel(
       options.jobs, total,
       [&](int k) {
         const auto [g, i] = todo[static_cast<std::size_t>(k)];
-        records[static_cast<std::size_t>(k)] = run_campaign_run(spec, g, i);
+        onboard::CycleTimings t;
+        records[static_cast<std::size_t>(k)] = run_campaign_run(spec, g, i, &t);
+        const std::lock_guard<std::mutex> lock(timings_mutex);
+        group_timings[static_cast<std::size_t>(g)].merge(t);
       },
       progress);
 
@@ -219,6 +230,11 @@ nlohmann::json run_campaign(const CampaignSpec& spec, const CampaignOptions& opt
     meta.extra["shard"] = fmt::format("{}/{}", options.shard.k, options.shard.n);
   }
   if (!spec.description.empty()) meta.extra["description"] = spec.description;
+  std::map<std::string, onboard::CycleTimings> timing_by_group;
+  for (std::size_t g = 0; g < spec.groups.size(); ++g) {
+    timing_by_group[spec.groups[g].name] = group_timings[g];
+  }
+  meta.extra["timing"] = campaign_timing_json(timing_by_group, options.jobs);
   meta.extra["resources"] = {
       {"rss_kib_after_first",
        rss_after_first_kib < 0 ? nlohmann::json() : nlohmann::json(rss_after_first_kib)},
@@ -239,6 +255,27 @@ nlohmann::json run_campaign(const CampaignSpec& spec, const CampaignOptions& opt
   out << summary.dump(2) << '\n';
   return summary;
 }
+
+namespace {
+/// "planner solve p99 / max [us]: navigation 310 / 1200, ...; on-board cycle ...".
+std::string format_timing_line(const nlohmann::json& timing) {
+  auto pair = [](const nlohmann::json& st) {
+    auto v = [&](const char* k) {
+      return st.contains(k) && st[k].is_number() ? fmt::format("{:.0f}", st[k].get<double>())
+                                                 : std::string("-");
+    };
+    return v("p99") + " / " + v("max");
+  };
+  std::string s = "planner solve p99 / max [us]:";
+  const char* sep = " ";
+  for (const char* phase : {"navigation", "follow", "landing"}) {
+    if (!timing["planner_solve_us"].contains(phase)) continue;
+    s += fmt::format("{}{} {}", sep, phase, pair(timing["planner_solve_us"][phase]));
+    sep = ", ";
+  }
+  return s + fmt::format("; on-board cycle {}\n", pair(timing["onboard_cycle_us"]));
+}
+}  // namespace
 
 std::string format_campaign_table(const nlohmann::json& summary) {
   auto stat = [](const nlohmann::json& metrics, const char* name, const char* field) {
@@ -261,6 +298,7 @@ std::string format_campaign_table(const nlohmann::json& summary) {
   }
   s += fmt::format("{} runs in {:.1f} s wall\n", summary["runs"].get<long>(),
                    summary["wall_s"].get<double>());
+  if (summary.contains("timing")) s += format_timing_line(summary["timing"]);
   return s;
 }
 

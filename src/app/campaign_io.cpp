@@ -9,11 +9,13 @@
 #include <fstream>
 #include <iterator>
 #include <limits>
+#include <map>
 #include <mutex>
 #include <set>
 #include <sstream>
 #include <thread>
 
+#include "deckland/app/timing_json.hpp"
 #include "deckland/app/yaml_config.hpp"
 
 namespace deckland::app {
@@ -408,6 +410,11 @@ nlohmann::json merge_campaign_dirs(const std::vector<std::string>& dirs,
   std::set<std::pair<int, int>> seen;
   double wall_max = 0.0, wall_sum = 0.0;
   nlohmann::json shard_resources = nlohmann::json::array();
+  // The on-board timings, merged exactly from the shards' histograms (kept only if every
+  // shard has them: a summary.json from before them has none).
+  std::map<std::string, onboard::CycleTimings> timing;
+  bool timing_complete = true;
+  int timing_jobs = 0;
   for (std::size_t i = 0; i < dirs.size(); ++i) {
     const std::string summary = (fs::path(dirs[i]) / "summary.json").string();
     CampaignMeta meta = read_campaign_meta(summary);
@@ -424,6 +431,15 @@ nlohmann::json merge_campaign_dirs(const std::vector<std::string>& dirs,
     // Each shard's process memory (campaign.cpp "resources"), kept per shard.
     shard_resources.push_back(meta.extra.contains("resources") ? meta.extra["resources"]
                                                                : nlohmann::json());
+    if (meta.extra.contains("timing")) {
+      const nlohmann::json& tj = meta.extra["timing"];
+      for (const auto& [name, t] : campaign_timing_from_json(tj, summary)) timing[name].merge(t);
+      if (tj.contains("jobs") && tj["jobs"].is_number_integer()) {
+        timing_jobs = std::max(timing_jobs, tj["jobs"].get<int>());
+      }
+    } else {
+      timing_complete = false;
+    }
     for (auto& r : read_runs_csv((fs::path(dirs[i]) / "runs.csv").string())) {
       if (!seen.insert({r.group_index, r.run_index}).second) {
         throw ConfigError(fmt::format("{}: run {} of group '{}' appears in more than one shard",
@@ -435,6 +451,8 @@ nlohmann::json merge_campaign_dirs(const std::vector<std::string>& dirs,
   merged.wall_s = wall_max;
   merged.extra.erase("shard");
   merged.extra.erase("resources");
+  merged.extra.erase("timing");
+  if (timing_complete) merged.extra["timing"] = campaign_timing_json(timing, timing_jobs);
   merged.extra["shard_resources"] = shard_resources;
   merged.extra["merged_from"] = dirs;
   merged.extra["shards_wall_s_sum"] = wall_sum;

@@ -1,6 +1,7 @@
 #include "deckland/app/simulate.hpp"
 
 #include "deckland/app/landing_profile_keys.hpp"
+#include "deckland/app/timing_json.hpp"
 
 #include <fmt/format.h>
 
@@ -308,6 +309,10 @@ nlohmann::json run_json(const LoadedScenario& loaded, const SimulationResult& ru
                       {"trace_rows", run.trace_rows},
                       {"plans", run.plan_rows}};
   put_faults(j, r);
+  j["onboard_timing_us"] = timing_stats_json(r.timings);
+  j["onboard_timing_us"]["measured"] =
+      "steady_clock around every planner solve (by the phase its cycle ended in) and every "
+      "whole on-board cycle (onboard::Pilot::cycle); quantiles are histogram bin edges";
   if (!run.solve_times.seconds.empty()) {
     j["planner_solve_time_s"] = {{"count", run.solve_times.seconds.size()},
                                  {"median", run.solve_times.median_s()},

@@ -98,6 +98,8 @@ class RemotePort final : public sim::PilotPort {
   const onboard::PlanSummary& last_plan() const override { return out_.plan; }
   const planner::DeckPrediction& deck_prediction() const override { return deck_; }
   onboard::PilotCounters counters() const override { return counters_; }
+  // The stack at the other end times its own cycles (CycleResult::solve_us, the node's log).
+  onboard::CycleTimings timings() const override { return {}; }
 
  private:
   CycleResult exchange(const CycleRequest& request) {

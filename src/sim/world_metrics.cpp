@@ -120,6 +120,7 @@ void World::Impl::finish() {
   c.link_lost = static_cast<long>(link.lost());
   c.fault_dropped = fault_dropped;
   result.faults = faults.records();
+  result.timings = pilot->timings();
   c.queue_overflows =
       static_cast<long>(gnss_q.overflows() + imu_q.overflows() + odom_q.overflows() +
                         tag_q.overflows() + uvdar_q.overflows());

@@ -26,6 +26,7 @@
 #include <vector>
 
 #include "deckland/app/campaign_io.hpp"
+#include "deckland/onboard/cycle_timing.hpp"
 #include "deckland/app/scenario_loader.hpp"
 
 namespace deckland::app {
@@ -54,8 +55,10 @@ struct CampaignSpec {
 CampaignSpec load_campaign(const std::string& path, const std::optional<int>& runs = std::nullopt,
                            const std::optional<std::uint64_t>& seed = std::nullopt);
 
-/// One run of a campaign (pure function of the spec, g and i).
-RunRecord run_campaign_run(const CampaignSpec& spec, int group_index, int run_index);
+/// One run of a campaign (pure function of the spec, g and i). The on-board stack's
+/// timings (wall clock, not a function of anything) are merged into `timings` if given.
+RunRecord run_campaign_run(const CampaignSpec& spec, int group_index, int run_index,
+                           onboard::CycleTimings* timings = nullptr);
 
 struct CampaignOptions {
   int jobs = 1;

@@ -52,6 +52,9 @@ class PilotPort {
   /// The newest deck prediction (valid false without one).
   virtual const planner::DeckPrediction& deck_prediction() const = 0;
   virtual onboard::PilotCounters counters() const = 0;
+  /// The on-board cycle's and the planner's wall-clock times (empty when the stack runs
+  /// elsewhere and keeps its own).
+  virtual onboard::CycleTimings timings() const = 0;
 };
 
 /// The in-process port: the calls go straight to an onboard::Pilot.
@@ -86,6 +89,7 @@ class LocalPilotPort final : public PilotPort {
     return pilot_->deck_prediction();
   }
   onboard::PilotCounters counters() const override { return pilot_->counters(); }
+  onboard::CycleTimings timings() const override { return pilot_->timings(); }
 
  private:
   std::unique_ptr<onboard::Pilot> pilot_;

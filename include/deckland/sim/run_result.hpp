@@ -114,6 +114,8 @@ struct RunResult {
   std::uint64_t seed = 0;
   /// The landing profile the pilot flew (the scenario's, as the method adapts it).
   mission::LandingProfile landing_profile{};
+  /// The on-board stack's cycle and planner wall-clock times (PilotPort::timings).
+  onboard::CycleTimings timings{};
 };
 
 /// One row of the time series (at WorldRates::trace_hz).

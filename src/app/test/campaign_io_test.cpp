@@ -8,6 +8,7 @@
 #include <fstream>
 #include <set>
 
+#include "deckland/app/timing_json.hpp"
 #include "deckland/app/yaml_config.hpp"
 
 namespace deckland::app {
@@ -202,6 +203,39 @@ TEST(CampaignIo, ReadsAnOlderRunsCsvWithoutTheTouchdownPoint) {
         << e.what();
   }
   fs::remove(p);
+}
+
+TEST(CampaignIo, TimingHistogramsRoundTripAndBadOnesNameTheKey) {
+  onboard::CycleTimings t;
+  for (int i = 1; i <= 200; ++i) {
+    t.record(mission::Phase::kFollow, 40.0 + i, 60.0 + i);
+    t.record(mission::Phase::kNavigation, std::nan(""), 10.0 * i);
+  }
+  const nlohmann::json j = campaign_timing_json({{"g", t}}, 2);
+  EXPECT_EQ(j["jobs"], 2);
+  EXPECT_EQ(j["planner_solve_us"]["follow"]["count"], 200);
+  EXPECT_TRUE(j["planner_solve_us"]["landing"]["p99"].is_null());
+  const auto back = campaign_timing_from_json(j, "s.json");
+  ASSERT_EQ(back.size(), 1u);
+  const onboard::CycleTimings& b = back.at("g");
+  EXPECT_EQ(b.cycle_us.count(), t.cycle_us.count());
+  EXPECT_EQ(b.cycle_us.quantile_us(0.99), t.cycle_us.quantile_us(0.99));
+  EXPECT_EQ(b.planner_solve_us[1].max_us(), 240.0);
+  EXPECT_DOUBLE_EQ(b.planner_solve_us[1].mean_us(), t.planner_solve_us[1].mean_us());
+
+  nlohmann::json bad = j;
+  bad["groups"]["g"]["histograms"]["onboard_cycle_us"]["bins"] = {{100000, 1}};
+  try {
+    campaign_timing_from_json(bad, "s.json");
+    ADD_FAILURE() << "accepted a bin out of range";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("s.json: histograms.onboard_cycle_us.bins"),
+              std::string::npos)
+        << e.what();
+  }
+  bad = j;
+  bad["groups"]["g"]["histograms"]["planner_solve_us"].erase("landing");
+  EXPECT_THROW(campaign_timing_from_json(bad, "s.json"), ConfigError);
 }
 
 }  // namespace

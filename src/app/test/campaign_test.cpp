@@ -101,6 +101,18 @@ TEST(Campaign, RunsCsvIsIdenticalForAnyJobsAndShards) {
   EXPECT_FALSE(merged.contains("resources"));
   ASSERT_EQ(merged["shard_resources"].size(), 2u);
   EXPECT_EQ(merged["shard_resources"][1]["first_landings"], 2);
+  // The on-board timing: every landing plans in every phase; the merge adds the shards'
+  // histograms, so it counts what the whole campaign counted.
+  const nlohmann::json& tm = s1["timing"];
+  for (const char* phase : {"navigation", "follow", "landing"}) {
+    const nlohmann::json& st = tm["planner_solve_us"][phase];
+    EXPECT_GT(st["count"].get<long>(), 4) << phase;
+    EXPECT_GT(st["p99"].get<double>(), 0.0) << phase;
+    EXPECT_GE(st["max"].get<double>(), st["p99"].get<double>()) << phase;
+    EXPECT_EQ(merged["timing"]["planner_solve_us"][phase]["count"], st["count"]) << phase;
+  }
+  EXPECT_EQ(merged["timing"]["onboard_cycle_us"]["count"], tm["onboard_cycle_us"]["count"]);
+  EXPECT_EQ(tm["groups"].size(), 2u);
 
   // The runs really differ (seeds, and the boat heading drawn from them), so equal files
   // are not equal by accident.
