@@ -9,6 +9,8 @@
 #include <numbers>
 #include <string>
 
+#include "deckland/app/campaign.hpp"
+
 namespace deckland::app {
 namespace {
 
@@ -323,6 +325,21 @@ TEST(ScenarioLoader, ShippedScenariosLoad) {
       load_scenario_file(source_path("scenarios/paper/calm-7mps.yaml"), {}, 11);
   EXPECT_DOUBLE_EQ(calm.scenario.boat.speed_mps, 7.0);
   EXPECT_EQ(calm.scenario.boat.mode, sim::BoatMode::kStraightLine);
+  // drift-moderate with the wind of issue #15, and its campaign with and without the
+  // disturbance observer.
+  const LoadedScenario wind =
+      load_scenario_file(source_path("scenarios/wind/drift-moderate-wind.yaml"), {}, 11);
+  EXPECT_TRUE(wind.scenario.flight.wind.enabled);
+  EXPECT_DOUBLE_EQ(wind.scenario.flight.wind.mean_w.x(), 4.0);
+  EXPECT_DOUBLE_EQ(wind.scenario.flight.wind.mean_w.y(), -3.0);
+  EXPECT_DOUBLE_EQ(wind.scenario.flight.wind.gust_std_mps.z(), 0.5);
+  EXPECT_DOUBLE_EQ(wind.scenario.waves.amplitude_m, drift.scenario.waves.amplitude_m);
+  const CampaignSpec wc =
+      load_campaign(source_path("scenarios/wind/campaign-drift-moderate-wind.yaml"));
+  ASSERT_EQ(wc.groups.size(), 2u);
+  EXPECT_EQ(wc.groups[0].runs, 100);
+  EXPECT_TRUE(load_scenario(wc.groups[0].source, 3).scenario.disturbance_observer.enabled);
+  EXPECT_FALSE(load_scenario(wc.groups[1].source, 3).scenario.disturbance_observer.enabled);
 }
 
 }  // namespace
