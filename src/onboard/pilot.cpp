@@ -278,11 +278,14 @@ bool Pilot::hand_over(const PlanStep& step) {
   if (step.status == planner::PlanStatus::kFallback) ++c.plan_fallbacks;
   c.max_qp_iterations = std::max(c.max_qp_iterations, step.qp_iterations);
   if (step.max_slack > 1e-6) ++c.softened_plans;
+  // The host's tracker gets only what the pilot's own accepted: a plan it refuses (a
+  // non-finite sample from a finite but absurd state, non-increasing or stale times) is
+  // counted and not handed over, and the host keeps flying the last accepted one.
   if (tracker_.set_trajectory(*step.trajectory) != control::TrajectoryAccept::kAccepted) {
     ++c.trajectories_rejected;
-  } else {
-    last_plan_ = *step.trajectory;
+    return false;
   }
+  last_plan_ = *step.trajectory;
   return true;
 }
 

@@ -158,7 +158,7 @@ struct PilotCounters {
   long plan_invalid_input = 0;
   long max_qp_iterations = 0;
   long softened_plans = 0;         ///< plans with a state-bound slack > 1e-6
-  long trajectories_rejected = 0;  ///< the tracker refused a plan
+  long trajectories_rejected = 0;  ///< the tracker refused a plan (not handed to the host)
   long plan_resets = 0;  ///< MPC starts reset from the reference to the odometry (PlanInit)
   /// Estimator: measurements refused at add() (invalid, too old, ...) and updates
   /// rejected by the chi-square gate, summed over the channels.
