@@ -26,8 +26,8 @@
 #include <vector>
 
 #include "deckland/app/campaign_io.hpp"
-#include "deckland/onboard/cycle_timing.hpp"
 #include "deckland/app/scenario_loader.hpp"
+#include "deckland/onboard/cycle_timing.hpp"
 
 namespace deckland::app {
 
