@@ -268,7 +268,8 @@ std::string format_timing_line(const nlohmann::json& timing) {
   };
   std::string s = "planner solve p99 / max [us]:";
   const char* sep = " ";
-  for (const char* phase : {"navigation", "follow", "landing"}) {
+  for (std::string_view key : kTimedPhaseKeys) {
+    const std::string phase(key);
     if (!timing["planner_solve_us"].contains(phase)) continue;
     s += fmt::format("{}{} {}", sep, phase, pair(timing["planner_solve_us"][phase]));
     sep = ", ";

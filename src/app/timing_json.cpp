@@ -11,9 +11,6 @@ namespace deckland::app {
 
 namespace {
 
-constexpr std::array<std::string_view, onboard::kTimedPhases.size()> kPhaseKeys{
-    "navigation", "follow", "landing"};
-
 nlohmann::json number_or_null(double v) {
   return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json();
 }
@@ -87,16 +84,16 @@ onboard::DurationHistogram histogram_from_json(const nlohmann::json& j, const st
 
 nlohmann::json timing_stats_json(const onboard::CycleTimings& t) {
   nlohmann::json phases = nlohmann::json::object();
-  for (std::size_t i = 0; i < kPhaseKeys.size(); ++i) {
-    phases[std::string(kPhaseKeys[i])] = stats_json(t.planner_solve_us[i]);
+  for (std::size_t i = 0; i < kTimedPhaseKeys.size(); ++i) {
+    phases[std::string(kTimedPhaseKeys[i])] = stats_json(t.planner_solve_us[i]);
   }
   return {{"planner_solve_us", phases}, {"onboard_cycle_us", stats_json(t.cycle_us)}};
 }
 
 nlohmann::json timing_histograms_json(const onboard::CycleTimings& t) {
   nlohmann::json phases = nlohmann::json::object();
-  for (std::size_t i = 0; i < kPhaseKeys.size(); ++i) {
-    phases[std::string(kPhaseKeys[i])] = histogram_json(t.planner_solve_us[i]);
+  for (std::size_t i = 0; i < kTimedPhaseKeys.size(); ++i) {
+    phases[std::string(kTimedPhaseKeys[i])] = histogram_json(t.planner_solve_us[i]);
   }
   return {{"planner_solve_us", phases}, {"onboard_cycle_us", histogram_json(t.cycle_us)}};
 }
@@ -105,8 +102,8 @@ onboard::CycleTimings timing_from_histograms_json(const nlohmann::json& j,
                                                   const std::string& where) {
   onboard::CycleTimings t;
   const nlohmann::json& phases = member(j, "planner_solve_us", where, "histograms");
-  for (std::size_t i = 0; i < kPhaseKeys.size(); ++i) {
-    const std::string name(kPhaseKeys[i]);
+  for (std::size_t i = 0; i < kTimedPhaseKeys.size(); ++i) {
+    const std::string name(kTimedPhaseKeys[i]);
     t.planner_solve_us[i] =
         histogram_from_json(member(phases, name.c_str(), where, "histograms.planner_solve_us"),
                             where, "histograms.planner_solve_us." + name);

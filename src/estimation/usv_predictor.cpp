@@ -20,13 +20,15 @@ math::EulerState pad_state(const StateVector& x, const Eigen::Vector3d& r_b_pad)
 
 Matrix12 pad_jacobian_cog(const StateVector& x, const Eigen::Vector3d& r_b_pad) {
   // Columns in EulerState order [p, euler, v, euler_rate]: p and v are unit columns.
+  namespace idx = math::idx;
   Matrix12 J = Matrix12::Zero();
   for (int j = 0; j < 3; ++j) {
-    J(j, j) = 1.0;
-    J(6 + j, 6 + j) = 1.0;
+    J(idx::kX + j, idx::kX + j) = 1.0;
+    J(idx::kVx + j, idx::kVx + j) = 1.0;
   }
   StateVector xp = x;
-  for (int c : {3, 4, 5, 9, 10, 11}) {
+  for (int c :
+       {idx::kRoll, idx::kPitch, idx::kYaw, idx::kRollRate, idx::kPitchRate, idx::kYawRate}) {
     const int j = kCogIndex[static_cast<std::size_t>(c)];
     const double h = 1e-6 * std::max(1.0, std::abs(x(j)));
     xp(j) = x(j) + h;

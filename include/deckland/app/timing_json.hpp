@@ -4,13 +4,19 @@
 /// per planner phase and of the whole on-board cycle, and the histograms themselves so that
 /// `deckland merge` combines shards exactly.
 
+#include <array>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <string_view>
 
 #include "deckland/onboard/cycle_timing.hpp"
 
 namespace deckland::app {
+
+/// The JSON keys of onboard::kTimedPhases, in that order.
+inline constexpr std::array<std::string_view, onboard::kTimedPhases.size()> kTimedPhaseKeys{
+    "navigation", "follow", "landing"};
 
 /// {"planner_solve_us": {"navigation": S, "follow": S, "landing": S}, "onboard_cycle_us": S}
 /// with S = {"count", "mean", "median", "p99", "max"} [us] (null statistics when empty).
