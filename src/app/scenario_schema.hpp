@@ -209,6 +209,7 @@ void visit_sensors(V& v, sim::Scenario& sc) {
     o.bias("tilt_bias", p.tilt_bias, "sigma_deg", kDeg, 30.0);
     o.bias("yaw_bias", p.yaw_bias, "sigma_deg", kDeg, 90.0);
     o.number("sigma_rate_white_radps", p.sigma_rate_white_radps, 0.0, 10.0);
+    o.integer("drift_order", p.drift_order, 1, 2);
     visit_latency(o, "latency", p.latency);
     visit_loss(o, "dropout", p.dropout);
     o.finish();

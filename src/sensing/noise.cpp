@@ -88,6 +88,85 @@ void GaussMarkov::propagate(double dt_s, std::mt19937_64& rng) {
   value_ = phi * value_ + sd * n01_(rng);
 }
 
+SmoothGaussMarkov::SmoothGaussMarkov(const BiasParams& p, std::mt19937_64& rng) {
+  if (!std::isfinite(p.tau_s)) {
+    // A constant bias is fine; a random walk has no second-order stationary form.
+    if (p.density > 0.0) fail("SmoothGaussMarkov", "tau_s must be finite for a driven drift");
+    if (p.initial_sigma > 0.0) value_ = p.initial_sigma * n01_(rng);
+    return;
+  }
+  w0_ = 2.0 / p.tau_s;
+  const double sigma = p.steady_state_sigma();
+  q_ = 4.0 * w0_ * w0_ * w0_ * sigma * sigma;
+  if (p.initial_sigma > 0.0) {
+    value_ = p.initial_sigma * n01_(rng);
+    rate_ = w0_ * p.initial_sigma * n01_(rng);
+  }
+}
+
+void SmoothGaussMarkov::discretise(double dt_s) {
+  dt_cached_ = dt_s;
+  const double w = w0_, e = std::exp(-w * dt_s);
+  phi_[0][0] = e * (1.0 + w * dt_s);
+  phi_[0][1] = e * dt_s;
+  phi_[1][0] = -e * w * w * dt_s;
+  phi_[1][1] = e * (1.0 - w * dt_s);
+  // Q_d = q int_0^dt [phi12(s); phi22(s)] [phi12(s) phi22(s)] ds with phi12 = s e^(-w s) and
+  // phi22 = (1 - w s) e^(-w s): composite Simpson (the integrands are smooth on [0, dt]).
+  constexpr int kIntervals = 16;
+  const double h = dt_s / kIntervals;
+  double qaa = 0.0, qab = 0.0, qbb = 0.0;
+  for (int i = 0; i <= kIntervals; ++i) {
+    const double s = i * h;
+    const double wt = (i == 0 || i == kIntervals) ? 1.0 : (i % 2 == 1 ? 4.0 : 2.0);
+    const double ex = std::exp(-w * s);
+    const double a = s * ex, b = (1.0 - w * s) * ex;
+    qaa += wt * a * a;
+    qab += wt * a * b;
+    qbb += wt * b * b;
+  }
+  const double k = q_ * h / 3.0;
+  qaa *= k;
+  qab *= k;
+  qbb *= k;
+  l11_ = std::sqrt(qaa);
+  l21_ = l11_ > 0.0 ? qab / l11_ : 0.0;
+  l22_ = std::sqrt(std::max(0.0, qbb - l21_ * l21_));
+}
+
+void SmoothGaussMarkov::propagate(double dt_s, std::mt19937_64& rng) {
+  if (!std::isfinite(dt_s) || dt_s <= 0.0) return;
+  if (dt_s != dt_cached_) discretise(dt_s);
+  const double v = phi_[0][0] * value_ + phi_[0][1] * rate_;
+  const double r = phi_[1][0] * value_ + phi_[1][1] * rate_;
+  if (q_ > 0.0) {
+    const double n1 = n01_(rng), n2 = n01_(rng);
+    value_ = v + l11_ * n1;
+    rate_ = r + l21_ * n1 + l22_ * n2;
+  } else {
+    value_ = v;
+    rate_ = r;
+  }
+}
+
+Drift::Drift(const BiasParams& p, int order, std::mt19937_64& rng) : order_(order) {
+  if (order == 1) {
+    first_ = GaussMarkov(p, rng);
+  } else if (order == 2) {
+    second_ = SmoothGaussMarkov(p, rng);
+  } else {
+    fail("Drift", "order must be 1 or 2, got " + std::to_string(order));
+  }
+}
+
+void Drift::propagate(double dt_s, std::mt19937_64& rng) {
+  if (order_ == 2) {
+    second_.propagate(dt_s, rng);
+  } else {
+    first_.propagate(dt_s, rng);
+  }
+}
+
 void validate(const LatencyParams& p, const char* what) {
   if (!std::isfinite(p.min_s) || p.min_s < 0.0) fail(what, "latency min_s must be finite and >= 0");
   if (!std::isfinite(p.mean_s) || p.mean_s < p.min_s) fail(what, "latency mean_s must be >= min_s");

@@ -32,13 +32,18 @@ UavOdometryModel::UavOdometryModel(const UavOdometryParams& params, std::uint64_
   validate(params_.yaw_bias, "UavOdometryParams.yaw_bias");
   validate(params_.latency, "UavOdometryParams.latency");
   validate(params_.dropout, "UavOdometryParams.dropout");
-  pos_bias_[0] = GaussMarkov(params_.pos_bias_h, rng_);
-  pos_bias_[1] = GaussMarkov(params_.pos_bias_h, rng_);
-  pos_bias_[2] = GaussMarkov(params_.pos_bias_v, rng_);
-  for (auto& b : vel_bias_) b = GaussMarkov(params_.vel_bias, rng_);
-  att_bias_[0] = GaussMarkov(params_.tilt_bias, rng_);
-  att_bias_[1] = GaussMarkov(params_.tilt_bias, rng_);
-  att_bias_[2] = GaussMarkov(params_.yaw_bias, rng_);
+  const int n = params_.drift_order;
+  if (n != 1 && n != 2) {
+    throw std::invalid_argument("UavOdometryParams.drift_order must be 1 or 2, got " +
+                                std::to_string(n));
+  }
+  pos_bias_[0] = Drift(params_.pos_bias_h, n, rng_);
+  pos_bias_[1] = Drift(params_.pos_bias_h, n, rng_);
+  pos_bias_[2] = Drift(params_.pos_bias_v, n, rng_);
+  for (auto& b : vel_bias_) b = Drift(params_.vel_bias, n, rng_);
+  att_bias_[0] = Drift(params_.tilt_bias, n, rng_);
+  att_bias_[1] = Drift(params_.tilt_bias, n, rng_);
+  att_bias_[2] = Drift(params_.yaw_bias, n, rng_);
   dropout_ = BurstLossProcess(params_.dropout, t0_s, rng_);
 }
 
@@ -66,7 +71,7 @@ std::optional<UavOdometry> UavOdometryModel::step(double t_s, const BodyTruth& u
   Eigen::Vector3d dp, dv, dth, dw;
   for (int i = 0; i < 3; ++i) {
     dp[i] = pos_bias_[i].value() + params_.sigma_pos_white_m * n01_(rng_);
-    dv[i] = vel_bias_[i].value() + params_.sigma_vel_white_mps * n01_(rng_);
+    dv[i] = vel_bias_[i].value() + pos_bias_[i].rate() + params_.sigma_vel_white_mps * n01_(rng_);
     dth[i] = att_bias_[i].value() + params_.sigma_att_white_rad * n01_(rng_);
     dw[i] = params_.sigma_rate_white_radps * n01_(rng_);
   }
@@ -86,6 +91,13 @@ std::optional<UavOdometry> UavOdometryModel::step(double t_s, const BodyTruth& u
   m.cov_pose_frame_w.diagonal().head<3>().setConstant(pw2);
   const double vw2 = params_.sigma_vel_white_mps * params_.sigma_vel_white_mps;
   m.cov_v_w = Eigen::Matrix3d::Identity() * (vw2 + ss2(params_.vel_bias));
+  if (params_.drift_order == 2) {  // + the position drift's rate, std (2 / tau) sigma
+    const auto rate2 = [](const BiasParams& b) {
+      return std::isfinite(b.tau_s) ? 4.0 / (b.tau_s * b.tau_s) * ss2(b) : 0.0;
+    };
+    m.cov_v_w.diagonal() += Eigen::Vector3d(rate2(params_.pos_bias_h), rate2(params_.pos_bias_h),
+                                            rate2(params_.pos_bias_v));
+  }
   m.t_arrival = t_s + sample_latency(params_.latency, rng_);
   m.valid = true;
   m.status = MeasurementStatus::kOk;

@@ -1,8 +1,9 @@
 #pragma once
 /// @file
-/// Building blocks shared by the sensor models: sample clocks, first-order Gauss-Markov /
-/// random-walk biases, latency distributions and a two-state (Gilbert-Elliott) burst-loss
-/// process. All are deterministic given the caller's std::mt19937_64 and allocate nothing.
+/// Building blocks shared by the sensor models: sample clocks, first- and second-order
+/// Gauss-Markov / random-walk biases, latency distributions and a two-state (Gilbert-Elliott)
+/// burst-loss process. All are deterministic given the caller's std::mt19937_64 and allocate
+/// nothing.
 
 #include <cmath>
 #include <cstdint>
@@ -62,6 +63,60 @@ class GaussMarkov {
   BiasParams p_{};
   double value_ = 0.0;
   std::normal_distribution<double> n01_{0.0, 1.0};
+};
+
+/// Second-order (critically damped) Gauss-Markov drift b:
+///   b'' = -2 w0 b' - w0^2 b + w,   E[w w] = q delta(t),   w0 = 2 / tau,   q = 4 w0^3 sigma^2,
+/// the smooth counterpart of GaussMarkov with the same steady-state std sigma and the same
+/// integral correlation time tau: its autocorrelation is sigma^2 (1 + w0 |t|) e^(-w0 |t|).
+/// Unlike the first-order process, whose path is a random walk at short lags (increments of
+/// std sigma sqrt(2 h / tau) over h), it is differentiable: the rate b' has std w0 sigma, an
+/// increment over h is about b' h, and the spectrum falls as f^-4 above w0 / (2 pi) instead
+/// of f^-2 (Maybeck, Stochastic Models, Estimation and Control, vol. 1, 1979, §4.11; Gelb,
+/// Applied Optimal Estimation, 1974, Table 3.8-1: "second-order Markov"). It models the
+/// drift of an estimator's output that integrates its own rate (an INS-aided position or
+/// attitude), whose error cannot jump.
+/// Propagated with the exact discretisation; the transition and the noise factor are
+/// recomputed only when dt changes. A driven drift needs a finite tau (a random walk has no
+/// stationary second-order form); tau = infinity with density 0 is a constant bias.
+class SmoothGaussMarkov {
+ public:
+  SmoothGaussMarkov() = default;
+  /// b(0) ~ N(0, initial_sigma^2) and b'(0) ~ N(0, (w0 initial_sigma)^2), stationary when
+  /// initial_sigma is the steady-state sigma (BiasParams::gauss_markov).
+  SmoothGaussMarkov(const BiasParams& p, std::mt19937_64& rng);
+  /// Advances by dt >= 0 (no-op for dt <= 0 or non-finite).
+  void propagate(double dt_s, std::mt19937_64& rng);
+  double value() const { return value_; }
+  double rate() const { return rate_; }  ///< b' [unit/s]
+
+ private:
+  void discretise(double dt_s);
+
+  double w0_ = 0.0;  ///< [1/s]
+  double q_ = 0.0;   ///< driving-noise PSD of b'' [unit^2/s^3]
+  double value_ = 0.0, rate_ = 0.0;
+  double dt_cached_ = -1.0;
+  double phi_[2][2]{{1.0, 0.0}, {0.0, 1.0}};  ///< transition over dt_cached_
+  double l11_ = 0.0, l21_ = 0.0, l22_ = 0.0;  ///< Cholesky factor of the discrete noise
+  std::normal_distribution<double> n01_{0.0, 1.0};
+};
+
+/// A drift of either order with the same sigma and tau: 1 = GaussMarkov (rate() is 0, its
+/// path has none), 2 = SmoothGaussMarkov.
+class Drift {
+ public:
+  Drift() = default;
+  /// @throws std::invalid_argument for an order other than 1 or 2 (or what the process throws).
+  Drift(const BiasParams& p, int order, std::mt19937_64& rng);
+  void propagate(double dt_s, std::mt19937_64& rng);
+  double value() const { return order_ == 2 ? second_.value() : first_.value(); }
+  double rate() const { return order_ == 2 ? second_.rate() : 0.0; }
+
+ private:
+  int order_ = 1;
+  GaussMarkov first_;
+  SmoothGaussMarkov second_;
 };
 
 /// Latency d = min + G with G ~ Gamma(k, theta), mean = mean_s, std = std_s (a shifted Gamma,

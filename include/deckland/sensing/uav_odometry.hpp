@@ -3,8 +3,9 @@
 /// The UAV's own state estimate (the MRS/PX4 odometry used by its controller and to place the
 /// relative visual measurements in W), with realistic error (DESIGN.md §8).
 ///
-/// Error model: slowly varying Gauss-Markov drift + white noise on position, velocity and
-/// attitude (left perturbation in W), white noise on the body rate. The constant absolute
+/// Error model: slowly varying Gauss-Markov drift (second order by default: smooth) + white
+/// noise on position, velocity and attitude (left perturbation in W), white noise on the body
+/// rate; the velocity error includes the position drift's rate. The constant absolute
 /// offset of a GNSS-aided estimator (metres, common to everything the UAV does in its own
 /// odometry frame) is not modelled by default: what matters for landing is the part that varies
 /// over the seconds-minutes of an approach. Set pos_bias_* with a long tau to include it.
@@ -41,6 +42,16 @@ struct UavOdometryParams {
   /// Body rate: filtered gyro, white 0.005 rad/s (BMI055 density 0.014 deg/s/sqrt(Hz) at a
   /// 100 Hz output is 0.0024 rad/s; doubled for vibration).
   double sigma_rate_white_radps = 0.005;
+  /// Order of the drifts above (position, velocity, attitude), with the same sigma and tau
+  /// either way. 2 (default): second-order Gauss-Markov (noise.hpp, SmoothGaussMarkov), whose
+  /// path is smooth as the output of an estimator that integrates the IMU is, and the
+  /// position drift's rate is part of the velocity error (the odometry's position and
+  /// velocity then agree, as an INS-aided estimate's do). 1: first-order, the model before
+  /// 2026-12: its drift moves as a random walk at short lags (0.15 m over 30 s moves 3.9 mm
+  /// per 10 ms sample, as if the position had a white 0.39 m/s velocity error, 9x the
+  /// 0.042 m/s velocity error it reports), and the UAV's position loop chased that roughness at 1
+  /// Hz.
+  int drift_order = 2;
   LatencyParams latency{0.005, 0.010, 0.003};    ///< estimator output latency (estimate)
   BurstLossParams dropout{0.0, 1.0, kInf, 0.0};  ///< none by default
 };
@@ -60,9 +71,9 @@ class UavOdometryModel {
   std::mt19937_64 rng_;
   SampleClock clock_;
   BurstLossProcess dropout_;
-  GaussMarkov pos_bias_[3];
-  GaussMarkov vel_bias_[3];
-  GaussMarkov att_bias_[3];
+  Drift pos_bias_[3];
+  Drift vel_bias_[3];
+  Drift att_bias_[3];
   double t_last_s_;
   std::uint32_t seq_ = 0;
   std::normal_distribution<double> n01_{0.0, 1.0};

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <stdexcept>
 #include <vector>
 
@@ -68,6 +69,70 @@ TEST(GaussMarkov, StationaryVarianceAndCorrelationTime) {
   EXPECT_NEAR(moments(x_tau).var, sigma * sigma, test::var_tol(kRuns) * sigma * sigma);
   // E[b(0) b(tau)] = sigma^2 e^-1.
   EXPECT_NEAR(moments(prod).mean / (sigma * sigma), std::exp(-1.0), 0.08);
+}
+
+TEST(SmoothGaussMarkov, StationaryMomentsAndCorrelationMatchTheSecondOrderProcess) {
+  const double sigma = 0.15, tau = 30.0, w0 = 2.0 / tau;
+  const BiasParams p = BiasParams::gauss_markov(sigma, tau);
+  const int kRuns = 4000;
+  std::mt19937_64 rng(17);
+  std::vector<double> x0, rate0, x_tau, rate_tau, prod;
+  for (int r = 0; r < kRuns; ++r) {
+    SmoothGaussMarkov b(p, rng);  // starts stationary
+    x0.push_back(b.value());
+    rate0.push_back(b.rate());
+    const double a = b.value();
+    // 3 s at 100 Hz, then 27 s in one step: the exact discretisation does not care.
+    for (int k = 0; k < 300; ++k) b.propagate(0.01, rng);
+    b.propagate(27.0, rng);
+    x_tau.push_back(b.value());
+    rate_tau.push_back(b.rate());
+    prod.push_back(a * b.value());
+  }
+  const double tol = test::var_tol(kRuns);
+  EXPECT_NEAR(moments(x0).var, sigma * sigma, tol * sigma * sigma);
+  EXPECT_NEAR(moments(x_tau).var, sigma * sigma, tol * sigma * sigma);
+  EXPECT_NEAR(moments(rate0).var, w0 * w0 * sigma * sigma, tol * w0 * w0 * sigma * sigma);
+  EXPECT_NEAR(moments(rate_tau).var, w0 * w0 * sigma * sigma, tol * w0 * w0 * sigma * sigma);
+  // E[b(0) b(tau)] = sigma^2 (1 + w0 tau) e^(-w0 tau) = 3 e^-2 sigma^2.
+  EXPECT_NEAR(moments(prod).mean / (sigma * sigma), 3.0 * std::exp(-2.0), 0.06);
+}
+
+TEST(SmoothGaussMarkov, IsSmoothWhereTheFirstOrderProcessIsARandomWalk) {
+  // Same sigma and tau; increments over 10 ms (the UAV odometry's 100 Hz).
+  const double sigma = 0.15, tau = 30.0, h = 0.01;
+  const BiasParams p = BiasParams::gauss_markov(sigma, tau);
+  std::mt19937_64 rng(5);
+  GaussMarkov first(p, rng);
+  SmoothGaussMarkov second(p, rng);
+  double s1 = 0.0, s2 = 0.0, s_rate = 0.0;
+  const int n = 100000;
+  for (int k = 0; k < n; ++k) {
+    const double a1 = first.value(), a2 = second.value(), r2 = second.rate();
+    first.propagate(h, rng);
+    second.propagate(h, rng);
+    s1 += (first.value() - a1) * (first.value() - a1);
+    s2 += (second.value() - a2) * (second.value() - a2);
+    const double e = second.value() - a2 - r2 * h;  // the increment is the rate times h
+    s_rate += e * e;
+  }
+  const double rms1 = std::sqrt(s1 / n), rms2 = std::sqrt(s2 / n);
+  std::printf(
+      "10 ms increments: first order %.2e, second order %.2e (rate-predicted residual %.2e)\n",
+      rms1, rms2, std::sqrt(s_rate / n));
+  EXPECT_NEAR(rms1, sigma * std::sqrt(2.0 * h / tau), 0.05 * rms1);
+  EXPECT_NEAR(rms2, (2.0 / tau) * sigma * h, 0.1 * rms2);
+  EXPECT_LT(rms2, 0.05 * rms1);
+  EXPECT_LT(std::sqrt(s_rate / n), 0.1 * rms2);
+}
+
+TEST(SmoothGaussMarkov, NeedsAFiniteCorrelationTime) {
+  std::mt19937_64 rng(1);
+  EXPECT_THROW({ SmoothGaussMarkov b(BiasParams::random_walk(0.1, 0.1), rng); },
+               std::invalid_argument);
+  SmoothGaussMarkov none(BiasParams::none(), rng);
+  none.propagate(1.0, rng);
+  EXPECT_EQ(none.value(), 0.0);
 }
 
 TEST(Latency, ShiftedGammaHasTheConfiguredMomentsAndBound) {

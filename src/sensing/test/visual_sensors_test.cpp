@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <cstdio>
+
 #include <cmath>
 #include <vector>
 
@@ -315,6 +317,52 @@ TEST(UavOdometry, ErrorStatisticsAndInvalidInput) {
     if (o && o->valid) ez.push_back(o->p_w_c.z() - u.p_w.z());
   }
   EXPECT_GT(moments(ez).std(), 2.0 * UavOdometryParams{}.sigma_pos_white_m);
+}
+
+TEST(UavOdometry, DriftIsSmoothAndThePositionDriftRateIsInTheVelocity) {
+  // Drift only (no white parts): the position error moves as its own velocity error says.
+  UavOdometryParams p;
+  p.sigma_pos_white_m = p.sigma_vel_white_mps = p.sigma_att_white_rad = 0.0;
+  p.sigma_rate_white_radps = 0.0;
+  p.vel_bias = BiasParams::none();
+  const BodyTruth u = uav_at({1, 2, 7}, {0.1, 0.05, 1.0});
+  auto increments = [&](int order, double& step_rms, double& rate_residual_rms) {
+    p.drift_order = order;
+    UavOdometryModel odo(p, 21);
+    double s_step = 0.0, s_res = 0.0, prev_e = 0.0, prev_v = 0.0;
+    int n = 0;
+    for (int k = 0; k < 30000; ++k) {
+      auto m = odo.step(k / p.rate_hz, u);
+      ASSERT_TRUE(m && m->valid);
+      const double e = m->p_w_c.x() - u.p_w.x(), v = m->v_w_c.x() - u.v_w.x();
+      if (k > 0) {
+        const double de = e - prev_e;
+        s_step += de * de;
+        const double r = de - 0.5 * (v + prev_v) / p.rate_hz;  // trapezoid of the velocity error
+        s_res += r * r;
+        ++n;
+      }
+      prev_e = e;
+      prev_v = v;
+    }
+    step_rms = std::sqrt(s_step / n);
+    rate_residual_rms = std::sqrt(s_res / n);
+  };
+  double step1 = 0.0, res1 = 0.0, step2 = 0.0, res2 = 0.0;
+  increments(1, step1, res1);
+  increments(2, step2, res2);
+  std::printf(
+      "10 ms position-drift steps: order 1 %.2e m, order 2 %.2e m (unexplained by the "
+      "velocity error: %.2e, %.2e)\n",
+      step1, step2, res1, res2);
+  // First order: a random walk, 0.15 sqrt(2 x 0.01 / 30) = 3.9 mm per step, none of it in the
+  // velocity. Second order: about (2 / 30) 0.15 x 0.01 = 0.1 mm, all of it in the velocity.
+  EXPECT_NEAR(step1, 0.15 * std::sqrt(2.0 * 0.01 / 30.0), 0.1 * step1);
+  EXPECT_GT(res1, 0.9 * step1);
+  EXPECT_LT(step2, 0.05 * step1);
+  EXPECT_LT(res2, 0.05 * step2);
+  p.drift_order = 3;
+  EXPECT_THROW({ UavOdometryModel bad(p, 1); }, std::invalid_argument);
 }
 
 }  // namespace
