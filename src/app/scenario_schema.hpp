@@ -242,6 +242,12 @@ void visit_estimator(V& v, sim::Scenario& sc) {
   m.boolean("directional_identification", p.identifier.directional);
   m.number("directional_window_s", p.identifier.directional_window_s, 10.0, 400.0);
   m.number("wave_damping_ratio", p.model.wave_damping_ratio, 0.001, 1.0);
+  m.number("surge_accel_psd", p.model.surge.accel_noise_psd, 0.0, 100.0);
+  m.number("sway_accel_psd", p.model.sway.accel_noise_psd, 0.0, 100.0);
+  m.number("surge_drift_accel_std", p.model.surge.drift_accel_std, 0.0, 10.0);
+  m.number("sway_drift_accel_std", p.model.sway.drift_accel_std, 0.0, 10.0);
+  m.number("surge_drift_accel_tau_s", p.model.surge.drift_accel_tau_s, 0.01, 1000.0);
+  m.number("sway_drift_accel_tau_s", p.model.sway.drift_accel_tau_s, 0.01, 1000.0);
   m.number("max_delay_s", p.max_delay_s, 0.01, 10.0);
   m.number("gate_probability", p.gate_probability, 0.5, 1.0);
   m.integer("max_consecutive_rejections", p.max_consecutive_rejections, 1, 100000);

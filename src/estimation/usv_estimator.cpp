@@ -159,6 +159,13 @@ void UsvEstimator::refresh_accel_rows() {
   accel_rows_.row(0) = A.row(sidx::kVx);
   accel_rows_.row(1) = A.row(sidx::kVy);
   accel_rows_.row(2) = A.row(sidx::kVz);
+  // The IMU does not see the drift acceleration: its specific force is g times the boat's
+  // tilt plus the acceleration, and the AHRS tilt error (0.5 deg, sensing::UsvImuParams) puts
+  // g x 0.5 deg = 0.09 m/s^2 into the horizontal channel, as much as the drift's own
+  // 0.1 m/s^2. Fed to the state, that offset would become a velocity error; the drift
+  // acceleration is observed through the velocity it makes (GNSS, tags, UVDAR).
+  accel_rows_.col(sidx::kAx).setZero();
+  accel_rows_.col(sidx::kAy).setZero();
 }
 
 StateMatrix UsvEstimator::initial_covariance() const {
@@ -167,6 +174,8 @@ StateMatrix UsvEstimator::initial_covariance() const {
   auto sq = [](double s) { return s * s; };
   d(sidx::kX) = d(sidx::kY) = d(sidx::kZ) = sq(p.init_position_std_m);
   d(sidx::kVx) = d(sidx::kVy) = d(sidx::kVz) = sq(p.init_velocity_std_mps);
+  d(sidx::kAx) = sq(p.model.surge.drift_accel_std);  // stationary
+  d(sidx::kAy) = sq(p.model.sway.drift_accel_std);
   d(sidx::kRoll) = d(sidx::kPitch) = sq(p.init_attitude_std_rad);
   d(sidx::kYaw) = sq(p.init_yaw_std_rad);
   d(sidx::kRollRate) = d(sidx::kPitchRate) = d(sidx::kYawRate) = sq(p.init_rate_std_radps);

@@ -55,6 +55,12 @@ void check_dof(const DofModelParams& d, const char* name, bool restoring) {
   finite_nonneg(d.accel_noise_psd, "accel_noise_psd");
   finite_nonneg(d.wave_std, "wave_std");
   finite_nonneg(d.equilibrium_rw_psd, "equilibrium_rw_psd");
+  finite_nonneg(d.drift_accel_std, "drift_accel_std");
+  finite_nonneg(d.drift_accel_tau_s, "drift_accel_tau_s");
+  if (d.drift_accel_std > 0.0 && !(d.drift_accel_tau_s > 0.0))
+    bad("drift_accel_tau_s must be > 0 when drift_accel_std > 0");
+  if (restoring && d.drift_accel_std != 0.0)
+    bad("drift_accel_std must be 0 (only surge and sway have the drift acceleration)");
   if (!restoring && d.omega_n_radps != 0.0) bad("omega_n_radps must be 0 (no restoring force)");
   if (restoring && !(d.omega_n_radps > 0.0)) bad("omega_n_radps must be > 0");
 }
@@ -88,6 +94,14 @@ BlockModel<kHorizontalBlock> horizontal_block(const DofModelParams& dof,
   m.A(1, 1) = -dof.damping_1ps;
   m.Qc(1, 1) = dof.accel_noise_psd;
   add_oscillators(m, 2, 1, dof, freq, zeta);
+  constexpr int a = kHorizontalBlock - 1;  // the Singer acceleration
+  if (dof.drift_accel_std > 0.0) {
+    m.A(1, a) = 1.0;
+    m.A(a, a) = -1.0 / dof.drift_accel_tau_s;
+    m.Qc(a, a) = 2.0 * dof.drift_accel_std * dof.drift_accel_std / dof.drift_accel_tau_s;
+  } else {
+    m.A(a, a) = -1.0;  // unused: decays and drives nothing
+  }
   return m;
 }
 

@@ -44,22 +44,23 @@ enum class WaveDof : int { kSurge = 0, kSway = 1, kHeave = 2, kRoll = 3, kPitch 
 inline constexpr int kNumWaveDofs = 5;
 
 // ---- State layout --------------------------------------------------------------------
-// Horizontal DOF blocks (x, y in W):   [p, v, xi_1, xi_1_dot, ..., xi_3, xi_3_dot]        8
+// Horizontal DOF blocks (x, y in W):   [p, v, xi_1, xi_1_dot, ..., xi_3, xi_3_dot, a]     9
 // Restoring DOF blocks (z, roll, pitch): [eta, eta_dot, eta0, xi_1, xi_1_dot, ...]        9
 // Rest block: [yaw, yaw_rate, b_gnss_x, b_gnss_y, b_gnss_z, b_gyro_x, b_gyro_y, b_gyro_z,
 //              b_heading]                                                                 9
-inline constexpr int kHorizontalBlock = 2 + kOscStates;
+inline constexpr int kHorizontalBlock = 3 + kOscStates;
 inline constexpr int kRestoringBlock = 3 + kOscStates;
 inline constexpr int kRestBlock = 9;
-inline constexpr int kNs = 2 * kHorizontalBlock + 3 * kRestoringBlock + kRestBlock;  ///< 52
+inline constexpr int kNs = 2 * kHorizontalBlock + 3 * kRestoringBlock + kRestBlock;  ///< 54
 
 using StateVector = Eigen::Matrix<double, kNs, 1>;
 using StateMatrix = Eigen::Matrix<double, kNs, kNs>;
 
 /// Indices into a StateVector.
 namespace sidx {
-inline constexpr int kX = 0, kVx = 1, kOscX = 2;
-inline constexpr int kY = kHorizontalBlock, kVy = kY + 1, kOscY = kY + 2;
+inline constexpr int kX = 0, kVx = 1, kOscX = 2, kAx = kX + kHorizontalBlock - 1;
+inline constexpr int kY = kHorizontalBlock, kVy = kY + 1, kOscY = kY + 2,
+                     kAy = kY + kHorizontalBlock - 1;
 inline constexpr int kZ = 2 * kHorizontalBlock, kVz = kZ + 1, kZ0 = kZ + 2, kOscZ = kZ + 3;
 inline constexpr int kRoll = kZ + kRestoringBlock, kRollRate = kRoll + 1, kRoll0 = kRoll + 2,
                      kOscRoll = kRoll + 3;
@@ -102,6 +103,14 @@ struct DofModelParams {
   double wave_std = 0.0;
   /// Random-walk PSD of the equilibrium eta0 (restoring DOFs only) [unit^2/s].
   double equilibrium_rw_psd = 0.0;
+  /// Surge and sway only: the boat's slowly varying acceleration besides the waves (thrust,
+  /// turns, wind, current), a first-order Gauss-Markov state a (the Singer model: Singer,
+  /// IEEE Trans. AES-6, 1970): a' = -a / tau + w with stationary std drift_accel_std
+  /// [unit/s^2] and correlation time drift_accel_tau_s [s]. Its spectrum 2 sigma^2 tau /
+  /// (1 + (2 pi f tau)^2) carries a turn's acceleration at low frequency and falls as f^-2
+  /// above 1 / (2 pi tau), where white acceleration noise stays flat. 0 std = no such state.
+  double drift_accel_std = 0.0;
+  double drift_accel_tau_s = 0.0;
 
   bool operator==(const DofModelParams&) const = default;
 };
@@ -109,13 +118,25 @@ struct DofModelParams {
 /// Parameters of the model. Defaults: the paper's boat (WAM-V, DESIGN.md §7) in a
 /// Moderate sea (paper Table 2, A = 0.5 m, T = 5 s).
 struct UsvModelParams {
-  /// Surge (x in W). Drifting/sailing boat: no restoring, no damping. The velocity
-  /// random walk of 0.05 m^2/s^3 lets the velocity change by ~0.7 m/s in 10 s (a turn of
-  /// the square path at 2 m/s takes about that). Wave-induced horizontal motion: the
-  /// orbital motion of the Moderate sea's components (amplitudes 0.33/0.5/0.75 m) is
-  /// partly followed by the hull; 0.3 m std is a prior, not a measurement.
-  DofModelParams surge{0.0, 0.0, 0.05, 0.3, 0.0};
-  DofModelParams sway{0.0, 0.0, 0.05, 0.3, 0.0};
+  /// Surge (x in W). Drifting/sailing boat: no restoring, no damping. Its acceleration
+  /// besides the waves is the Singer state (drift_accel_*), 0.1 m/s^2 rms over 5 s: the
+  /// square path's turns (0.3 m/s^2 for ~5 s of each ~25 s leg at 2 m/s) have an rms of about
+  /// 0.13. Its spectrum at 1 Hz, 2 sigma^2 tau / (1 + (2 pi tau)^2) = 1e-4 m^2/s^3, stays under
+  /// what the recorded VRX WAM-V deck (data/vrx_wamv_deck_states.csv) has there in all its
+  /// horizontal acceleration, waves included: 4.4e-4 (m/s^2)^2/Hz. The white part is that
+  /// record's floor above the wave band (1.4e-4 at 1.5 Hz, 6e-6 at 2 Hz). sigma and tau were
+  /// chosen among 0.05/0.1/0.2 m/s^2 and 2/5/10 s on the square path at campaign seed 77
+  /// (30 runs: position mean 0.164/0.151/0.155 m for 0.05/0.1/0.2 at 5 s) and on the calm sea
+  /// at seeds 11-16 (Descent tilt std), seeds that no judging campaign uses.
+  /// The model before 2026-12 had white acceleration of 0.05 m^2/s^3 instead, 100x the record
+  /// at 1 Hz: each GNSS velocity fix (0.1 m/s noise, 5 Hz) moved the velocity estimate by
+  /// 8.5 cm/s rms and the pad's predicted path 2 s ahead by 20 cm rms (calm sea, seed 1), and
+  /// the 50 Hz planner tilted the UAV to follow (the Descent wobble of issue 15).
+  /// Wave-induced horizontal motion: the orbital motion of the Moderate sea's components
+  /// (amplitudes 0.33/0.5/0.75 m) is partly followed by the hull; 0.3 m std is a prior, not a
+  /// measurement.
+  DofModelParams surge{0.0, 0.0, 1e-4, 0.3, 0.0, 0.1, 5.0};
+  DofModelParams sway{0.0, 0.0, 1e-4, 0.3, 0.0, 0.1, 5.0};
   /// Heave. Hydrostatic stiffness of the WAM-V (DESIGN.md §7: two pontoons r = 0.213 m,
   /// ~4.9 m long, 180 kg -> draft ~6 cm, waterline beam ~0.32 m each, Awp ~ 3.1 m^2):
   /// rho g Awp ~ 31 kN/m over ~250 kg with added mass -> omega_n ~ 11 rad/s, far above

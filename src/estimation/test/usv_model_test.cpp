@@ -104,9 +104,40 @@ TEST(UsvModel, StationaryOscillatorVarianceGivesRequestedDofStd) {
   EXPECT_NEAR(std::sqrt(P(0, 0)), p.heave.wave_std, 0.05 * p.heave.wave_std);
 }
 
+TEST(UsvModel, DriftAccelerationIsAStationarySingerStateThatDrivesOnlyTheVelocity) {
+  UsvModelParams p;
+  const DiscreteModel d = discretize(p, WaveFrequencies{{0.0, 0.0, 0.0}}, 0.1);
+  constexpr int a = kHorizontalBlock - 1;
+  static_assert(sidx::kAx == sidx::kX + a && sidx::kAy == sidx::kY + a);
+  // Alone in the block (no white part, no oscillators), the Lyapunov steady state of a is
+  // sigma^2, and a moves the velocity, never the other way round.
+  Eigen::Matrix<double, kHorizontalBlock, kHorizontalBlock> P =
+      Eigen::Matrix<double, kHorizontalBlock, kHorizontalBlock>::Zero();
+  for (int k = 0; k < 2000; ++k) P = d.F_h[0] * P * d.F_h[0].transpose() + d.Q_h[0];
+  const double sigma = p.surge.drift_accel_std;
+  EXPECT_NEAR(std::sqrt(P(a, a)), sigma, 1e-3 * sigma);
+  EXPECT_GT(d.F_h[0](1, a), 0.0);
+  EXPECT_EQ(d.F_h[0](a, 1), 0.0);
+  EXPECT_NEAR(d.F_h[0](a, a), std::exp(-0.1 / p.surge.drift_accel_tau_s), 1e-12);
+  // Its PSD at 1 Hz stays under the recorded VRX WAM-V deck's horizontal acceleration there
+  // (4.4e-4 (m/s^2)^2/Hz, data/vrx_wamv_deck_states.csv), while its zero-frequency PSD is 4x
+  // the old white 0.05 m^2/s^3 (a turn of the square path).
+  const double tau = p.surge.drift_accel_tau_s, w1 = 2.0 * 3.14159265358979 * 1.0;
+  const double psd_1hz = 2.0 * sigma * sigma * tau / (1.0 + w1 * w1 * tau * tau);
+  EXPECT_LT(psd_1hz + p.surge.accel_noise_psd, 4.4e-4);
+  EXPECT_GT(2.0 * sigma * sigma * tau, 0.05);
+}
+
 TEST(UsvModel, RejectsBadParameters) {
   UsvModelParams p;
   p.surge.omega_n_radps = 1.0;
+  EXPECT_THROW(validate(p), std::invalid_argument);
+  p = UsvModelParams{};
+  p.heave.drift_accel_std = 0.1;  // only surge and sway have it
+  p.heave.drift_accel_tau_s = 5.0;
+  EXPECT_THROW(validate(p), std::invalid_argument);
+  p = UsvModelParams{};
+  p.sway.drift_accel_tau_s = 0.0;  // a drift needs a correlation time
   EXPECT_THROW(validate(p), std::invalid_argument);
   p = UsvModelParams{};
   p.heave.omega_n_radps = 0.0;
