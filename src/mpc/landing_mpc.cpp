@@ -88,8 +88,12 @@ struct LandingMpc::Workspace {
   VectorDu du = VectorDu::Zero();
   VectorDu prev_du = VectorDu::Zero();
   Eigen::Matrix<double, kNv, 1> x = Eigen::Matrix<double, kNv, 1>::Zero();
+  /// The last solve's working set, unshifted, and that solve's time.
   std::array<ActiveConstraint, kNc + kNv> warm{};
   int warm_count = 0;
+  double warm_t = 0.0;
+  /// warm shifted to the current solve's stages.
+  std::array<ActiveConstraint, kNc + kNv> warm_shifted{};
   bool has_prev = false;
   // The yaw-aligned frame of the current solve.
   Eigen::Vector3d p0 = Eigen::Vector3d::Zero();
@@ -302,8 +306,7 @@ MpcResult LandingMpc::solve(double t_s, const math::Vector12& x0_w, const Eigen:
   if (external_solver_ != nullptr) {
     info = external_solver_->solve(qp, w.x);
   } else {
-    w.solver.set_warm_start(
-        std::span<const ActiveConstraint>(w.warm.data(), static_cast<std::size_t>(w.warm_count)));
+    w.solver.set_warm_start(shifted_working_set(t_s));
     info = w.solver.solve(qp, w.x);
   }
   out.qp_status = info.status;
@@ -311,7 +314,13 @@ MpcResult LandingMpc::solve(double t_s, const math::Vector12& x0_w, const Eigen:
   out.objective = info.objective;
 
   if (info.status != QpStatus::kSolved || !w.x.allFinite()) {
+    // At the iteration cap the dual iterate is not primal feasible, so the plan falls
+    // back; its working set is where the solver had got to, and the next solve goes on
+    // from it (shifted like an optimal one) instead of starting again from nothing. A
+    // cold start that needs 600 iterations (the first plan, a phase change) thus spreads
+    // over a few cycles of bounded time, each with the previous plan.
     w.warm_count = 0;
+    if (info.status == QpStatus::kIterationLimit) keep_working_set(t_s);
     fallback(t_s, u_prev_c, out);
     return out;
   }
@@ -321,23 +330,43 @@ MpcResult LandingMpc::solve(double t_s, const math::Vector12& x0_w, const Eigen:
   roll_out(t_s, u_prev_c, w.du, out);
   w.prev_du = w.du;
   w.has_prev = true;
-
-  // Shift the working set by one stage for the next solve.
-  w.warm_count = 0;
-  if (external_solver_ == nullptr) {
-    for (const ActiveConstraint& c : w.solver.active_set()) {
-      ActiveConstraint s = c;
-      if (c.kind == ActiveConstraint::Kind::kRow) {
-        s.index -= kRowsPerStage;
-        if (s.index < 0) continue;
-      } else if (c.index < kNdu) {
-        s.index -= kNu;
-        if (s.index < 0) continue;
-      }
-      w.warm[static_cast<std::size_t>(w.warm_count++)] = s;
-    }
-  }
+  keep_working_set(t_s);
   return out;
+}
+
+void LandingMpc::keep_working_set(double t_s) {
+  Workspace& w = *ws_;
+  w.warm_count = 0;
+  w.warm_t = t_s;
+  if (external_solver_ != nullptr) return;
+  for (const ActiveConstraint& c : w.solver.active_set()) {
+    w.warm[static_cast<std::size_t>(w.warm_count++)] = c;
+  }
+}
+
+std::span<const ActiveConstraint> LandingMpc::shifted_working_set(double t_s) {
+  // Stage k of this solve starts at t_s + k dt: the kept set moves by the whole stages
+  // that have passed since its solve. At the 10 Hz NAVIGATION rate that is one stage per
+  // cycle; at the 50 Hz FOLLOW and LANDING rates it is none for four cycles in five. (A
+  // shift of one stage per cycle at 50 Hz put every kept constraint 0.8 stage off, and the
+  // solves after a phase change took hundreds of iterations.)
+  Workspace& w = *ws_;
+  const double stages = (t_s - w.warm_t) / kStepS;
+  const int shift =
+      std::isfinite(stages) && stages > 0.0 ? static_cast<int>(std::lround(stages)) : 0;
+  int n = 0;
+  for (int i = 0; i < w.warm_count; ++i) {
+    ActiveConstraint s = w.warm[static_cast<std::size_t>(i)];
+    if (s.kind == ActiveConstraint::Kind::kRow) {
+      s.index -= shift * kRowsPerStage;
+      if (s.index < 0) continue;
+    } else if (s.index < kNdu) {
+      s.index -= shift * kNu;
+      if (s.index < 0) continue;
+    }
+    w.warm_shifted[static_cast<std::size_t>(n++)] = s;
+  }
+  return std::span<const ActiveConstraint>(w.warm_shifted.data(), static_cast<std::size_t>(n));
 }
 
 void LandingMpc::fallback(double t_s, const Eigen::Vector4d& u_prev, MpcResult& out) {

@@ -42,6 +42,7 @@
 #include <Eigen/Core>
 #include <array>
 #include <memory>
+#include <span>
 
 #include "deckland/math/euler_state.hpp"
 #include "deckland/mpc/condensed_model.hpp"
@@ -144,6 +145,10 @@ class LandingMpc {
   bool inputs_finite(const math::Vector12& x0_w, const Eigen::Vector4d& u_prev,
                      const std::array<math::Vector12, kHorizon>& reference_w, double d) const;
   void roll_out(double t_s, const Eigen::Vector4d& u_prev, const VectorDu& du, MpcResult& out);
+  /// Keeps the solver's working set of the solve at t_s for the next solve's warm start.
+  void keep_working_set(double t_s);
+  /// The kept working set moved by the whole stages between its solve and t_s.
+  std::span<const ActiveConstraint> shifted_working_set(double t_s);
   void fallback(double t_s, const Eigen::Vector4d& u_prev, MpcResult& out);
 
   MpcParams params_;

@@ -44,7 +44,12 @@ struct MpcParams {
   double slack_weight_linear = 1.0e5;
   double slack_weight_quadratic = 1.0e3;
   /// QP iteration cap per solve. Warm-started landing cycles take a handful; cold starts
-  /// far from the reference with many active bounds take up to ~600.
+  /// far from the reference with many active bounds take up to ~600 (the first plan, about
+  /// 4.4 ms on the 2-core EPYC of README "Real-time"). At the cap the plan falls back to the
+  /// previous one and the next solve goes on from the capped working set (landing_mpc.cpp).
+  /// Not a real-time bound yet: capped at 80 (2026-12-22), campaign-drift-moderate seed 2026
+  /// had a run whose Approach plans hit the cap cycle after cycle, flew the fallback plans
+  /// for 28 s and ended in the water; 1000 lets every solve finish.
   int max_iterations = 1000;
 
   /// @throws std::invalid_argument naming the first invalid field.

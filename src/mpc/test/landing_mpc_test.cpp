@@ -2,6 +2,7 @@
 
 #include <Eigen/Dense>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <random>
 
@@ -303,6 +304,30 @@ TEST(LandingMpc, ClosedLoopOnItsOwnModelConvergesAndWarmStartHelps) {
   EXPECT_LT(run(true, it_warm), 0.02);
   EXPECT_LT(run(false, it_cold), 0.02);
   EXPECT_LE(it_warm, it_cold);
+}
+
+TEST(LandingMpc, WarmStartMovesByTheStagesThatPassed) {
+  // A far set point with many active bounds, re-solved unchanged 0.02 s later (the 50 Hz
+  // FOLLOW rate: no stage has passed) and 0.1 s later (one stage). Unshifted, the kept set
+  // is this problem's own optimal set; shifted by a stage every call, as before, the 0.02 s
+  // re-solve started 0.8 stage off.
+  LandingMpc mpc(MpcParams{}, uav::UavParams{});
+  math::Vector12 x = math::Vector12::Zero();
+  x(idx::kZ) = 5.0;
+  math::Vector12 r = math::Vector12::Zero();
+  r.head<3>() << 30.0, -20.0, 12.0;
+  const Refs refs = constant_reference(r);
+  const Eigen::Vector4d u = Eigen::Vector4d::Constant(mpc.u_hover());
+  const WeightSet w = WeightSet::descent_table4();
+  const MpcResult cold = mpc.solve(0.0, x, u, refs, w, 4.0, true);
+  ASSERT_EQ(cold.status, MpcStatus::kSolved);
+  const MpcResult same_stage = mpc.solve(0.02, x, u, refs, w, 4.0, true);
+  ASSERT_EQ(same_stage.status, MpcStatus::kSolved);
+  std::printf("iterations: cold %d, re-solve after 0.02 s %d\n", cold.iterations,
+              same_stage.iterations);
+  EXPECT_GT(cold.iterations, 20);
+  EXPECT_LE(same_stage.iterations, 2);
+  EXPECT_NEAR(same_stage.objective, cold.objective, 1e-6 * std::abs(cold.objective));
 }
 
 TEST(LandingMpc, AKnownDisturbanceIsRejectedWithoutOffset) {
