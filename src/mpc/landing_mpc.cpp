@@ -316,9 +316,9 @@ MpcResult LandingMpc::solve(double t_s, const math::Vector12& x0_w, const Eigen:
   if (info.status != QpStatus::kSolved || !w.x.allFinite()) {
     // At the iteration cap the dual iterate is not primal feasible, so the plan falls
     // back; its working set is where the solver had got to, and the next solve goes on
-    // from it (shifted like an optimal one) instead of starting again from nothing. A
-    // cold start that needs 600 iterations (the first plan, a phase change) thus spreads
-    // over a few cycles of bounded time, each with the previous plan.
+    // from it (shifted like an optimal one) instead of starting again from nothing. With
+    // a low cap a cold start thus spreads over a few cycles of bounded time, each with the
+    // previous plan (MpcParams::max_iterations says why the default cap is not low).
     w.warm_count = 0;
     if (info.status == QpStatus::kIterationLimit) keep_working_set(t_s);
     fallback(t_s, u_prev_c, out);
@@ -351,9 +351,9 @@ std::span<const ActiveConstraint> LandingMpc::shifted_working_set(double t_s) {
   // shift of one stage per cycle at 50 Hz put every kept constraint 0.8 stage off, and the
   // solves after a phase change took hundreds of iterations.)
   Workspace& w = *ws_;
-  const double stages = (t_s - w.warm_t) / kStepS;
-  const int shift =
-      std::isfinite(stages) && stages > 0.0 ? static_cast<int>(std::lround(stages)) : 0;
+  // Clamped to the horizon first: past it every staged entry falls off anyway.
+  const double stages = std::clamp((t_s - w.warm_t) / kStepS, 0.0, static_cast<double>(kN));
+  const int shift = std::isfinite(stages) ? static_cast<int>(std::lround(stages)) : 0;
   int n = 0;
   for (int i = 0; i < w.warm_count; ++i) {
     ActiveConstraint s = w.warm[static_cast<std::size_t>(i)];
