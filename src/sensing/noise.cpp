@@ -95,7 +95,7 @@ SmoothGaussMarkov::SmoothGaussMarkov(const BiasParams& p, std::mt19937_64& rng) 
     if (p.initial_sigma > 0.0) value_ = p.initial_sigma * n01_(rng);
     return;
   }
-  w0_ = 2.0 / p.tau_s;
+  w0_ = natural_frequency(p);
   const double sigma = p.steady_state_sigma();
   q_ = 4.0 * w0_ * w0_ * w0_ * sigma * sigma;
   if (p.initial_sigma > 0.0) {

@@ -91,9 +91,10 @@ std::optional<UavOdometry> UavOdometryModel::step(double t_s, const BodyTruth& u
   m.cov_pose_frame_w.diagonal().head<3>().setConstant(pw2);
   const double vw2 = params_.sigma_vel_white_mps * params_.sigma_vel_white_mps;
   m.cov_v_w = Eigen::Matrix3d::Identity() * (vw2 + ss2(params_.vel_bias));
-  if (params_.drift_order == 2) {  // + the position drift's rate, std (2 / tau) sigma
+  if (params_.drift_order == 2) {  // + the position drift's rate
     const auto rate2 = [](const BiasParams& b) {
-      return std::isfinite(b.tau_s) ? 4.0 / (b.tau_s * b.tau_s) * ss2(b) : 0.0;
+      const double s = SmoothGaussMarkov::rate_std(b);
+      return s * s;
     };
     m.cov_v_w.diagonal() += Eigen::Vector3d(rate2(params_.pos_bias_h), rate2(params_.pos_bias_h),
                                             rate2(params_.pos_bias_v));

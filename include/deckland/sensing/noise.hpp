@@ -89,6 +89,14 @@ class SmoothGaussMarkov {
   void propagate(double dt_s, std::mt19937_64& rng);
   double value() const { return value_; }
   double rate() const { return rate_; }  ///< b' [unit/s]
+  /// w0 = 2 / tau [1/s] (0 for tau = infinity: a constant bias).
+  static double natural_frequency(const BiasParams& p) {
+    return std::isfinite(p.tau_s) ? 2.0 / p.tau_s : 0.0;
+  }
+  /// Stationary std of the rate b', w0 sigma [unit/s].
+  static double rate_std(const BiasParams& p) {
+    return std::isfinite(p.tau_s) ? natural_frequency(p) * p.steady_state_sigma() : 0.0;
+  }
 
  private:
   void discretise(double dt_s);

@@ -308,9 +308,9 @@ TEST(LandingMpc, ClosedLoopOnItsOwnModelConvergesAndWarmStartHelps) {
 
 TEST(LandingMpc, WarmStartMovesByTheStagesThatPassed) {
   // A far set point with many active bounds, re-solved unchanged 0.02 s later (the 50 Hz
-  // FOLLOW rate: no stage has passed) and 0.1 s later (one stage). Unshifted, the kept set
-  // is this problem's own optimal set; shifted by a stage every call, as before, the 0.02 s
-  // re-solve started 0.8 stage off.
+  // FOLLOW rate: no stage has passed). Unshifted, the kept set is this problem's own
+  // optimal set; shifted by a stage every call, as before, the re-solve started 0.8 stage
+  // off.
   LandingMpc mpc(MpcParams{}, uav::UavParams{});
   math::Vector12 x = math::Vector12::Zero();
   x(idx::kZ) = 5.0;
