@@ -311,7 +311,9 @@ nlohmann::json success_criteria_json(const sim::Scenario& s) {
            "first contact on the pad (not the water or the hull) with the UAV centre inside the "
            "pad rectangle shrunk by pad_margin_m, vertical impact <= max_vertical_impact_mps, "
            "|roll error| <= max_roll_error_deg, |pitch error| <= max_pitch_error_deg, within "
-           "time_limit_s"},
+           "time_limit_s; then, judged to the end, no bounce above max_bounce_m, no tip-over, "
+           "no slide off the pad, no later hull or water contact, and settled (four feet on the "
+           "pad, motors idle) for settle_hold_s within max_after_contact_s of the contact"},
           {"pad_length_m", s.usv.pad.length_m},
           {"pad_width_m", s.usv.pad.width_m},
           {"pad_margin_m", c.pad_margin_m},
@@ -320,6 +322,9 @@ nlohmann::json success_criteria_json(const sim::Scenario& s) {
           {"max_pitch_error_deg", c.max_pitch_error_deg},
           {"forbid_water_contact", c.forbid_water_contact},
           {"forbid_hull_contact", c.forbid_hull_contact},
+          {"max_bounce_m", c.max_bounce_m},
+          {"settle_hold_s", c.settle_hold_s},
+          {"max_after_contact_s", s.max_after_contact_s},
           {"time_limit_s", s.time_limit_s}};
 }
 

@@ -366,6 +366,8 @@ void visit_success(V& v, sim::SuccessCriteria& s) {
   m.number("max_pitch_error_deg", s.max_pitch_error_deg, 0.0, 180.0);
   m.boolean("forbid_water_contact", s.forbid_water_contact);
   m.boolean("forbid_hull_contact", s.forbid_hull_contact);
+  m.number("max_bounce_m", s.max_bounce_m, 0.001, 10.0);
+  m.number("settle_hold_s", s.settle_hold_s, 0.01, 60.0);
   m.finish();
 }
 
@@ -449,7 +451,6 @@ void visit_scenario(V& v, sim::Scenario& s, std::string& description) {
            Options<sim::StartPhase>{{"full", sim::StartPhase::kFull},
                                     {"follow", sim::StartPhase::kFollow}});
   v.number("time_limit_s", s.time_limit_s, 1.0, 3600.0);
-  v.number("settle_after_landed_s", s.settle_after_landed_s, 0.0, 60.0);
   v.number("max_after_contact_s", s.max_after_contact_s, 0.0, 60.0);
   v.number("abort_hold_s", s.abort_hold_s, 0.0, 600.0);
   v.number("usv_history_s", s.usv_history_s, 0.0, 3600.0);

@@ -6,12 +6,14 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <fstream>
 #include <limits>
 #include <numbers>
 #include <stdexcept>
+#include <utility>
 
 namespace deckland::app {
 namespace {
@@ -105,18 +107,15 @@ class CsvTrace : public sim::TraceSink {
   std::ofstream plan_out_;
 };
 
-nlohmann::json metrics_json(const sim::LandingMetrics& m) {
-  return {{"position_error_m", num(m.position_error_m)},
-          {"horizontal_velocity_error_mps", num(m.horizontal_velocity_error_mps)},
-          {"vertical_impact_velocity_mps", num(m.vertical_impact_velocity_mps)},
-          {"roll_error_deg", num(m.roll_error_deg)},
-          {"pitch_error_deg", num(m.pitch_error_deg)},
-          {"yaw_error_deg", num(m.yaw_error_deg)},
-          {"landing_duration_s", num(m.landing_duration_s)},
-          {"total_time_s", num(m.total_time_s)},
-          {"aborted_landings", m.aborted_landings},
-          {"touchdown_x_pad_m", num(m.touchdown_x_pad_m)},
-          {"touchdown_y_pad_m", num(m.touchdown_y_pad_m)}};
+/// The metrics of runs.csv (run_record), by their kMetricNames: one definition for both files.
+nlohmann::json metrics_json(const sim::RunResult& r) {
+  const RunRecord rec = run_record(r, "", "", 0, 0);
+  nlohmann::json j = nlohmann::json::object();
+  for (std::size_t i = 0; i < kMetricNames.size(); ++i) {
+    j[std::string(kMetricNames[i])] = num(rec.metrics[i]);
+  }
+  j["aborted_landings"] = r.metrics.aborted_landings;
+  return j;
 }
 
 nlohmann::json counters_json(const sim::RunCounters& c) {
@@ -275,6 +274,35 @@ SimulationResult simulate(const LoadedScenario& loaded, const std::string& trace
   return out;
 }
 
+namespace {
+
+nlohmann::json post_contact_json(const sim::RunResult& r) {
+  const sim::PostContactRecord& pc = r.post_contact;
+  if (!pc.judged) return nullptr;
+  nlohmann::json events = nlohmann::json::array();
+  const std::pair<std::uint8_t, const char*> kEvents[] = {
+      {sim::kPostBounced, "bounced"},
+      {sim::kPostTippedOver, "tipped_over"},
+      {sim::kPostSlidOff, "slid_off"},
+      {sim::kPostHullContact, "hull_contact"},
+      {sim::kPostWaterContact, "water_contact"}};
+  const char* first = "none";
+  for (const auto& [bit, name] : kEvents) {
+    if ((pc.events & bit) != 0) events.push_back(name);
+    if (pc.first_event == bit) first = name;
+  }
+  return {{"max_bounce_m", pc.max_bounce_m},
+          {"max_tilt_deg", pc.max_tilt_deg},
+          {"slide_m", pc.slide_m},
+          {"settled", pc.settled},
+          {"settle_time_s", num(pc.settle_time_s)},
+          {"events", events},
+          {"first_event", first},
+          {"first_event_time_s", num(pc.first_event_time_s)}};
+}
+
+}  // namespace
+
 nlohmann::json run_json(const LoadedScenario& loaded, const SimulationResult& run) {
   const sim::RunResult& r = run.result;
   nlohmann::json events = nlohmann::json::array();
@@ -292,13 +320,15 @@ nlohmann::json run_json(const LoadedScenario& loaded, const SimulationResult& ru
                       {"touchdown", r.touchdown},
                       {"success", r.success},
                       {"outcome", sim::to_string(r.outcome)},
-                      {"metrics", metrics_json(r.metrics)},
+                      {"metrics", metrics_json(r)},
                       {"final_state", mission::to_string(r.final_state)},
                       {"end_time_s", r.end_time_s},
                       {"first_contact_time_s", num(r.first_contact_time_s)},
                       {"first_contact_surface", r.first_contact_surface},
                       {"touchdown_detected_time_s", num(r.touchdown_detected_time_s)},
                       {"landed_time_s", num(r.landed_time_s)},
+                      {"touchdown_outcome", sim::to_string(r.touchdown_outcome)},
+                      {"post_contact", post_contact_json(r)},
                       {"pad_estimate_error_m",
                        {num(r.pad_estimate_error_w.x()), num(r.pad_estimate_error_w.y()),
                         num(r.pad_estimate_error_w.z())}},
@@ -348,6 +378,16 @@ RunRecord run_record(const sim::RunResult& result, const std::string& group,
                  static_cast<double>(m.aborted_landings),
                  m.touchdown_x_pad_m,
                  m.touchdown_y_pad_m};
+  const sim::PostContactRecord& pc = result.post_contact;
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  auto flag = [&](std::uint8_t e) { return pc.judged ? ((pc.events & e) != 0 ? 1.0 : 0.0) : nan; };
+  const std::array<double, 10> extra = {
+      pc.judged ? pc.max_bounce_m : nan, pc.judged ? pc.max_tilt_deg : nan,
+      pc.judged ? pc.slide_m : nan,      pc.settle_time_s,
+      flag(sim::kPostBounced),           flag(sim::kPostTippedOver),
+      flag(sim::kPostSlidOff),           flag(sim::kPostHullContact),
+      flag(sim::kPostWaterContact),      result.pad_estimate_error_w.norm()};
+  std::copy(extra.begin(), extra.end(), rec.metrics.begin() + 11);
   return rec;
 }
 
@@ -370,6 +410,18 @@ std::string format_run_summary(const nlohmann::json& run) {
       val(m["roll_error_deg"], "{:.2f}"), val(m["pitch_error_deg"], "{:.2f}"),
       val(m["yaw_error_deg"], "{:.2f}"), val(m["landing_duration_s"], "{:.2f}"),
       val(m["total_time_s"], "{:.2f}"), m["aborted_landings"].get<int>());
+  if (const nlohmann::json& pc = run["post_contact"]; pc.is_object()) {
+    std::string events;
+    for (const auto& e : pc["events"])
+      events += (events.empty() ? "" : ", ") + e.get<std::string>();
+    s += fmt::format(
+        "  after the first contact ({}): bounce {} m, tilt {} deg, slide {} m, settled {} ({} "
+        "s){}\n",
+        run["touchdown_outcome"].get<std::string>(), val(pc["max_bounce_m"], "{:.3f}"),
+        val(pc["max_tilt_deg"], "{:.1f}"), val(pc["slide_m"], "{:.3f}"),
+        pc["settled"].get<bool>() ? "yes" : "no", val(pc["settle_time_s"], "{:.2f}"),
+        events.empty() ? "" : ", events: " + events);
+  }
   s += "  timeline:\n";
   for (const auto& e : run["events"]) {
     s += fmt::format("    {:7.2f} s  {} -> {}  ({})\n", e["t_s"].get<double>(),

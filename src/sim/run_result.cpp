@@ -26,6 +26,14 @@ std::string_view to_string(Outcome o) {
       return "diverged";
     case Outcome::kSafeAbort:
       return "safe_abort";
+    case Outcome::kBounced:
+      return "bounced";
+    case Outcome::kTippedOver:
+      return "tipped_over";
+    case Outcome::kSlidOff:
+      return "slid_off";
+    case Outcome::kNotSettled:
+      return "not_settled";
   }
   return "unknown";
 }

@@ -151,8 +151,6 @@ void Scenario::validate() const {
   mpc_ne.planner.validate();
   require(std::isfinite(usv_history_s) && usv_history_s >= 0.0, "usv_history_s", "a time >= 0",
           usv_history_s);
-  require(std::isfinite(settle_after_landed_s) && settle_after_landed_s >= 0.0,
-          "settle_after_landed_s", "a time >= 0", settle_after_landed_s);
   require(std::isfinite(max_after_contact_s) && max_after_contact_s >= 0.0, "max_after_contact_s",
           "a time >= 0", max_after_contact_s);
   require(std::isfinite(abort_hold_s) && abort_hold_s >= 0.0, "abort_hold_s", "a time >= 0",
@@ -200,6 +198,10 @@ void Scenario::validate() const {
           "success.max_roll_error_deg", "a positive angle", success.max_roll_error_deg);
   require(std::isfinite(success.max_pitch_error_deg) && success.max_pitch_error_deg > 0.0,
           "success.max_pitch_error_deg", "a positive angle", success.max_pitch_error_deg);
+  require(std::isfinite(success.max_bounce_m) && success.max_bounce_m > 0.0, "success.max_bounce_m",
+          "a positive height", success.max_bounce_m);
+  require(std::isfinite(success.settle_hold_s) && success.settle_hold_s > 0.0,
+          "success.settle_hold_s", "a positive time", success.settle_hold_s);
 }
 
 }  // namespace deckland::sim

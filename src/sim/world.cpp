@@ -80,7 +80,10 @@ World::Impl::Impl(const Scenario& s, std::uint64_t sd, std::unique_ptr<PilotPort
       pilot(port ? std::move(port) : make_pilot_port(s)),
       controller(controller_params(s)),
       uav(flight_params(s), stream_seed(sd, kFlight)),
-      surfaces(waves, s.usv) {
+      surfaces(waves, s.usv),
+      post_judge(PostContactParams{
+          s.success.max_bounce_m, s.success.settle_hold_s,
+          tip_over_angle_deg(s.uav.foot_half_span_m, s.uav.landing_gear_height_m)}) {
   result.seed = sd;
   result.landing_profile = pilot->landing_profile();
   result.events.reserve(mission::EventLog::kCapacity);
@@ -191,7 +194,7 @@ void World::Impl::after_physics(TraceSink* sink) {
   control_step();
   if (sink && k % n_trace == 0) trace(*sink);
   if (t >= t_end_limit - 1e-9) {
-    if (!deck_contact_done) result.outcome = outcome_without_contact();
+    result.outcome = deck_contact_done ? judged_outcome() : outcome_without_contact();
     finish();
   }
 }

@@ -27,6 +27,7 @@
 #include "deckland/sim/boat_run.hpp"
 #include "deckland/sim/faults.hpp"
 #include "deckland/sim/pilot_port.hpp"
+#include "deckland/sim/post_contact.hpp"
 #include "deckland/sim/uav_flight_sim.hpp"
 #include "deckland/sim/uav_sensors.hpp"
 #include "deckland/sim/world.hpp"
@@ -95,6 +96,8 @@ struct World::Impl {
   double t_last_descent = kNaN;
   double t_end_limit = 0.0;  ///< run ends at this time (time limit, settle, after contact)
   bool deck_contact_done = false;
+  /// After the first deck contact: the landing judged to its end (post_contact.hpp).
+  PostContactJudge post_judge;
   bool hull_touched = false;
   bool water_touched = false;
   bool aborted = false;  ///< the state machine is in Aborted: the safe hold is being checked
@@ -157,6 +160,10 @@ struct World::Impl {
   control::UavState controller_state() const;
   void control_step();
   void check_contact();
+  /// The ground-truth sample of the post-contact judge now.
+  PostContactSample post_contact_sample(bool hull_now, bool water_now) const;
+  /// The run's outcome from the touchdown outcome and the post-contact record.
+  Outcome judged_outcome() const;
   void end_on_contact(std::string_view surface, Outcome o);
   void compute_metrics(const UavBodyState& s, double tc);
   void diverged();

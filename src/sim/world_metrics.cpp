@@ -14,25 +14,31 @@ namespace deckland::sim {
 using detail::kRadToDeg;
 
 void World::Impl::check_contact() {
-  if (deck_contact_done) return;
   bool deck_now = false, water_now = false;
   for (const FootContact& f : uav.contact().feet) {
     deck_now = deck_now || f.surface == SurfaceKind::kDeck;
     water_now = water_now || f.surface == SurfaceKind::kWater;
   }
+  water_now = water_now && sc.success.forbid_water_contact;
+  const bool hull_now = sc.success.forbid_hull_contact &&
+                        hull_box.touched(uav.foot_positions_w(), uav.state().p_w, surfaces);
+  if (deck_contact_done) {
+    // Judged to the end: the run stops once the landing has settled or failed for good.
+    if (post_judge.add(post_contact_sample(hull_now, water_now))) {
+      result.outcome = judged_outcome();
+      finish();
+    }
+    return;
+  }
   if (water_now && !water_touched) {
     water_touched = true;
-    if (sc.success.forbid_water_contact) {
-      end_on_contact("water", Outcome::kWaterContact);
-      return;
-    }
+    end_on_contact("water", Outcome::kWaterContact);
+    return;
   }
-  if (!hull_touched && hull_box.touched(uav.foot_positions_w(), uav.state().p_w, surfaces)) {
+  if (hull_now && !hull_touched) {
     hull_touched = true;
-    if (sc.success.forbid_hull_contact) {
-      end_on_contact("hull", Outcome::kHullContact);
-      return;
-    }
+    end_on_contact("hull", Outcome::kHullContact);
+    return;
   }
   if (!deck_now) return;
   deck_contact_done = true;
@@ -42,7 +48,35 @@ void World::Impl::check_contact() {
   }
   result.touchdown = true;
   compute_metrics(uav.state(), t);
+  result.touchdown_outcome = result.outcome;
+  post_judge.start(post_contact_sample(hull_now, water_now));
   t_end_limit = std::min(t_end_limit, t + sc.max_after_contact_s);
+}
+
+PostContactSample World::Impl::post_contact_sample(bool hull_now, bool water_now) const {
+  return make_post_contact_sample(t, uav.state(), uav.foot_positions_w(), uav.contact(),
+                                  surfaces.deck_plane(), rotor_cmd.armed, sc.uav.omega_min_radps,
+                                  hull_now, water_now);
+}
+
+Outcome World::Impl::judged_outcome() const {
+  if (result.touchdown_outcome != Outcome::kSuccess) return result.touchdown_outcome;
+  const PostContactRecord& r = post_judge.record();
+  switch (r.first_event) {
+    case kPostBounced:
+      return Outcome::kBounced;
+    case kPostTippedOver:
+      return Outcome::kTippedOver;
+    case kPostSlidOff:
+      return Outcome::kSlidOff;
+    case kPostHullContact:
+      return Outcome::kHullContact;
+    case kPostWaterContact:
+      return Outcome::kWaterContact;
+    default:
+      break;
+  }
+  return r.settled ? Outcome::kSuccess : Outcome::kNotSettled;
 }
 
 void World::Impl::end_on_contact(std::string_view surface, Outcome o) {
@@ -100,7 +134,11 @@ Outcome World::Impl::outcome_without_contact() const {
 }
 
 void World::Impl::diverged() {
-  if (!deck_contact_done) result.outcome = Outcome::kDiverged;
+  // After a touchdown that failed its criteria the landing had already failed; otherwise the
+  // landing was not judged to its end.
+  if (!deck_contact_done || result.touchdown_outcome == Outcome::kSuccess) {
+    result.outcome = Outcome::kDiverged;
+  }
   finish();
 }
 
@@ -121,6 +159,7 @@ void World::Impl::finish() {
   c.fault_dropped = fault_dropped;
   result.faults = faults.records();
   result.timings = pilot->timings();
+  result.post_contact = post_judge.record();
   c.queue_overflows =
       static_cast<long>(gnss_q.overflows() + imu_q.overflows() + odom_q.overflows() +
                         tag_q.overflows() + uvdar_q.overflows());

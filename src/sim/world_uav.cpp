@@ -108,8 +108,7 @@ void World::Impl::on_transition(const mission::MissionEvent& e) {
   }
   if (e.to == mission::State::kDescent) t_last_descent = e.t_s;
   if (e.to == mission::State::kLanded) {
-    result.landed_time_s = e.t_s;
-    t_end_limit = std::min(t_end_limit, e.t_s + sc.settle_after_landed_s);
+    result.landed_time_s = e.t_s;  // the run goes on until the landing has settled
   }
   if (e.to == mission::State::kAborted) {
     // The pilot holds (onboard::Pilot::hold): the run goes on to check that it is safe.

@@ -20,17 +20,17 @@ namespace deckland::app {
 
 /// The touchdown metrics of DESIGN.md §10, in the column order of runs.csv, then the
 /// touchdown point in the pad frame (sim::LandingMetrics::touchdown_{x,y}_pad_m).
-inline constexpr std::array<std::string_view, 11> kMetricNames = {"position_error_m",
-                                                                  "horizontal_velocity_error_mps",
-                                                                  "vertical_impact_velocity_mps",
-                                                                  "roll_error_deg",
-                                                                  "pitch_error_deg",
-                                                                  "yaw_error_deg",
-                                                                  "landing_duration_s",
-                                                                  "total_time_s",
-                                                                  "aborted_landings",
-                                                                  "touchdown_x_pad_m",
-                                                                  "touchdown_y_pad_m"};
+inline constexpr std::array<std::string_view, 21> kMetricNames = {
+    "position_error_m", "horizontal_velocity_error_mps", "vertical_impact_velocity_mps",
+    "roll_error_deg", "pitch_error_deg", "yaw_error_deg", "landing_duration_s", "total_time_s",
+    "aborted_landings", "touchdown_x_pad_m", "touchdown_y_pad_m",
+    // After the first deck contact (sim::PostContactRecord; NaN without one): the largest
+    // bounce, tilt against the deck and slide, the settle time, and 0/1 per event (a group's
+    // mean is the fraction of its deck contacts that had it).
+    "post_bounce_m", "post_tilt_deg", "post_slide_m", "post_settle_time_s", "post_bounced",
+    "post_tipped_over", "post_slid_off", "post_hull_contact", "post_water_contact",
+    // |estimated - true pad position| at the first contact (the estimator's share) [m].
+    "pad_estimate_error_m"};
 /// Metrics a runs.csv of an older deckland may lack (read as NaN).
 inline constexpr std::size_t kFirstOptionalMetric = 9;
 

@@ -55,9 +55,10 @@ struct Report {
 
 /// The order of the outcome columns: success, then the safe ends, then the failures
 /// (sim::Outcome's names).
-inline constexpr std::array<const char*, 11> kOutcomeOrder{
-    "success",     "safe_abort",      "time_limit", "aborted",     "water_contact", "hull_contact",
-    "outside_pad", "impact_too_fast", "roll_error", "pitch_error", "diverged"};
+inline constexpr std::array<const char*, 15> kOutcomeOrder{
+    "success",      "safe_abort",  "time_limit",      "aborted",     "water_contact",
+    "hull_contact", "outside_pad", "impact_too_fast", "roll_error",  "pitch_error",
+    "bounced",      "tipped_over", "slid_off",        "not_settled", "diverged"};
 
 /// The setup part of a group name (before the last '/'; the whole name without one).
 std::string setup_of_group(const std::string& group_name);

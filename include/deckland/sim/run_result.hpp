@@ -19,6 +19,7 @@
 #include "deckland/onboard/pilot.hpp"
 #include "deckland/planner/trajectory_generator.hpp"
 #include "deckland/sim/faults.hpp"
+#include "deckland/sim/post_contact.hpp"
 
 namespace deckland::sim {
 
@@ -63,9 +64,16 @@ enum class Outcome : std::uint8_t {
   /// The state machine gave up (Aborted) and the UAV held safely: no contact through
   /// Scenario::abort_hold_s, above the minimum altitude at its end. Not a success.
   kSafeAbort,
+  // After a first deck contact that met the touchdown criteria (post_contact.hpp); a later
+  // hull or water contact is kHullContact / kWaterContact.
+  kBounced,     ///< all feet left the deck by more than PostContactParams::max_bounce_m
+  kTippedOver,  ///< tilt against the deck beyond the static tip-over angle
+  kSlidOff,     ///< the UAV centre left the pad rectangle
+  kNotSettled,  ///< no failure, but not settled (feet on the pad, motors idle) in time
 };
 /// "success", "water_contact", "hull_contact", "outside_pad", "impact_too_fast",
-/// "roll_error", "pitch_error", "time_limit", "aborted", "diverged", "safe_abort".
+/// "roll_error", "pitch_error", "time_limit", "aborted", "diverged", "safe_abort",
+/// "bounced", "tipped_over", "slid_off", "not_settled".
 std::string_view to_string(Outcome o);
 
 /// A state-machine transition.
@@ -116,6 +124,11 @@ struct RunResult {
   mission::LandingProfile landing_profile{};
   /// The on-board stack's cycle and planner wall-clock times (PilotPort::timings).
   onboard::CycleTimings timings{};
+  /// The judgement at the first deck contact alone (the touchdown criteria of
+  /// compute_metrics); `outcome` is it when it failed, else the post-contact one.
+  Outcome touchdown_outcome = Outcome::kTimeLimit;
+  /// After the first deck contact (post_contact.hpp); judged == false without one.
+  PostContactRecord post_contact{};
 };
 
 /// One row of the time series (at WorldRates::trace_hz).

@@ -160,6 +160,9 @@ struct SuccessCriteria {
   double max_pitch_error_deg = 15.0;     ///< |UAV pitch - deck pitch| [deg]
   bool forbid_water_contact = true;      ///< the first contact must not be the water
   bool forbid_hull_contact = true;       ///< ... nor the hull outside the pad
+  /// After the first deck contact (post_contact.hpp): bounce height and settle hold.
+  double max_bounce_m = 0.05;  ///< issue 14: the feet leave the deck by more than 5 cm [m]
+  double settle_hold_s = 2.0;  ///< issue 14: feet on the pad, motors idle, for 2 s [s]
 };
 
 struct Scenario {
@@ -234,12 +237,12 @@ struct Scenario {
   /// Time limit of the run from t = 0 (mission start) [s]. §5.4's touchdown is at 35.5 s;
   /// 120 s leaves room for a few aborted landings.
   double time_limit_s = 120.0;
-  /// The run goes on this long after Landed (motors off, the UAV settles on the deck) [s].
-  double settle_after_landed_s = 0.5;
-  /// After a first deck contact without Landed (the detector did not confirm, the UAV
-  /// bounced off), the run ends this long after the contact [s]: the landing is judged
-  /// at the first contact anyway.
-  double max_after_contact_s = 3.0;
+  /// A landing is judged to its end (post_contact.hpp): after the first deck contact the run
+  /// goes on until the UAV has settled (success.settle_hold_s), tipped over or touched the
+  /// hull or the water, and at most this long [s]; unsettled then is kNotSettled. 10 s: a
+  /// touchdown confirmation (about 0.3 s), the 2 s hold, and room for a bounce and a second
+  /// touchdown.
+  double max_after_contact_s = 10.0;
   SuccessCriteria success{};
 
   /// Injected faults (faults.hpp; none by default: the paper's runs have none).
