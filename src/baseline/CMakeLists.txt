@@ -2,6 +2,7 @@
 set(DECKLAND_BASELINE_SOURCES
   ${CMAKE_CURRENT_SOURCE_DIR}/wave_spectrum.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/oscillator_kf.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/pose_cv_kf.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/mpc_ne_deck_estimator.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/point_mass_mpc.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/mpc_ne_planner.cpp)
@@ -10,8 +11,9 @@ deckland_module(baseline SOURCES ${DECKLAND_BASELINE_SOURCES}
 
 deckland_test(baseline_test
   SOURCES test/wave_spectrum_test.cpp test/oscillator_kf_test.cpp test/deck_estimator_test.cpp
+          test/pose_cv_kf_test.cpp
           test/point_mass_mpc_test.cpp test/mpc_ne_planner_test.cpp
-  DEPS deckland::baseline)
+  DEPS deckland::baseline deckland::sensing)
 
 # The allocation test compiles the baseline sources itself, with Eigen's malloc guard on
 # (EIGEN_RUNTIME_NO_MALLOC) inside the planner and the estimator; it also counts operator new.

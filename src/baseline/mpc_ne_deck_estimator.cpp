@@ -1,10 +1,14 @@
 #include "deckland/baseline/mpc_ne_deck_estimator.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <span>
 #include <stdexcept>
 #include <string>
+#include <utility>
+
+#include "deckland/math/rotation.hpp"
 
 namespace deckland::baseline {
 namespace {
@@ -34,11 +38,19 @@ void MpcNeDeckParams::validate() const {
   positive(fft_period_s, "fft_period_s");
   positive(min_fill_s, "min_fill_s");
   positive(max_interp_gap_s, "max_interp_gap_s");
-  positive(reset_after_s, "reset_after_s");
+  if (!(reset_after_s > 0.0)) {
+    throw std::invalid_argument("MpcNeDeckParams.reset_after_s: expected > 0 (or infinity), got " +
+                                std::to_string(reset_after_s));
+  }
+  kf_heave.validate();
+  pose.validate();
   const double period = 1.0 / spectrum.sample_rate_hz;
-  if (std::abs(kf.step_s - period) > 1e-9 * period) {
-    throw std::invalid_argument("MpcNeDeckParams.kf.step_s: expected the grid period " +
-                                std::to_string(period) + " s, got " + std::to_string(kf.step_s));
+  for (const auto& [k, name] : {std::pair{&kf, "kf"}, std::pair{&kf_heave, "kf_heave"}}) {
+    if (std::abs(k->step_s - period) > 1e-9 * period) {
+      throw std::invalid_argument(std::string("MpcNeDeckParams.") + name +
+                                  ".step_s: expected the grid period " + std::to_string(period) +
+                                  " s, got " + std::to_string(k->step_s));
+    }
   }
   if (min_fill_s * spectrum.sample_rate_hz < 8.0 ||
       min_fill_s > spectrum.buffer_samples() / spectrum.sample_rate_hz) {
@@ -53,7 +65,9 @@ void MpcNeDeckParams::validate() const {
 MpcNeDeckEstimator::MpcNeDeckEstimator(const MpcNeDeckParams& params)
     : params_(params),
       analyzer_((params.validate(), params.spectrum)),
-      kf_{OscillatorBankKf(params.kf), OscillatorBankKf(params.kf), OscillatorBankKf(params.kf)},
+      kf_{OscillatorBankKf(params.kf_heave), OscillatorBankKf(params.kf),
+          OscillatorBankKf(params.kf)},
+      pose_(params.pose),
       last_t_(kNaN) {
   capacity_ = params_.spectrum.buffer_samples();
   period_s_ = 1.0 / params_.spectrum.sample_rate_hz;
@@ -71,6 +85,7 @@ void MpcNeDeckEstimator::reset() {
   last_t_ = kNaN;
   for (auto& s : sets_) s = ComponentSet{};
   for (auto& kf : kf_) kf.start(kNaN, kNaN);  // not started
+  pose_.reset();
 }
 
 void MpcNeDeckEstimator::start(const sensing::AprilTagMeasurement& tag) {
@@ -82,6 +97,7 @@ void MpcNeDeckEstimator::start(const sensing::AprilTagMeasurement& tag) {
     kf_[static_cast<std::size_t>(d)].start(tag.t_meas, y[static_cast<std::size_t>(d)]);
   }
   next_fft_t_s_ = t_grid0_s_ + params_.min_fill_s - 0.5 * period_s_;
+  pose_.start(tag.t_meas, tag.p_w_pad, tag.euler_w_pad.z());
   tick(tag.t_meas, true, y);
   next_tick_ = 1;
 }
@@ -136,6 +152,7 @@ TagUse MpcNeDeckEstimator::add(const sensing::AprilTagMeasurement& tag) {
     use = TagUse::kStarted;
   } else {
     if (!(tag.t_meas > last_t_)) return TagUse::kOutOfOrder;
+    pose_.update(tag.t_meas, tag.p_w_pad, tag.euler_w_pad.z());
     const auto y1 = signals(tag);
     const bool bridged = tag.t_meas - last_t_ <= params_.max_interp_gap_s;
     for (;;) {
@@ -153,11 +170,6 @@ TagUse MpcNeDeckEstimator::add(const sensing::AprilTagMeasurement& tag) {
   }
   last_t_ = tag.t_meas;
   last_y_ = signals(tag);
-  last_x_ = tag.p_w_pad.x();
-  last_y_pos_ = tag.p_w_pad.y();
-  last_yaw_ = tag.euler_w_pad.z();
-  const double cxy = tag.cov_w(0, 0) + tag.cov_w(1, 1);
-  last_cov_xy_ = std::isfinite(cxy) ? cxy : 0.0;
   return use;
 }
 
@@ -165,19 +177,28 @@ bool MpcNeDeckEstimator::predict(double t0_s, planner::DeckPrediction& out) cons
   out.valid = false;
   out.t0_s = t0_s;
   if (!started_ || !std::isfinite(t0_s)) return false;
+  // The pose filter from its time to t0 (a prediction never goes back before the last
+  // detection), then sample by sample.
+  PoseCvKf::State pose;
+  if (!pose_.predict(std::max(t0_s, pose_.time()), pose)) return false;
+  double t_pose = std::max(t0_s, pose_.time());
   for (int k = 0; k < planner::kPredictionSamples; ++k) {
     const double t = t0_s + k * mpc::kStepS;
+    if (t > t_pose) {
+      pose_.propagate_state(t - t_pose, pose);
+      t_pose = t;
+    }
     std::array<double, kDeckDofs> y{}, rate{}, var{};
     for (int d = 0; d < kDeckDofs; ++d) {
       const auto i = static_cast<std::size_t>(d);
       kf_[i].forecast(t - kf_[i].time(), y[i], rate[i], var[i]);
     }
     math::EulerState& pad = out.pad[static_cast<std::size_t>(k)];
-    pad.p_w = Eigen::Vector3d(last_x_, last_y_pos_, y[0]);
-    pad.euler = Eigen::Vector3d(y[1], y[2], last_yaw_);
-    pad.v_w = Eigen::Vector3d(0.0, 0.0, rate[0]);
-    pad.euler_rate = Eigen::Vector3d(rate[1], rate[2], 0.0);
-    out.position_cov_trace_m2[static_cast<std::size_t>(k)] = last_cov_xy_ + var[0];
+    pad.p_w = Eigen::Vector3d(pose(PoseCvKf::kX), pose(PoseCvKf::kY), y[0]);
+    pad.euler = Eigen::Vector3d(y[1], y[2], math::wrap_angle(pose(PoseCvKf::kPsi)));
+    pad.v_w = Eigen::Vector3d(pose(PoseCvKf::kVx), pose(PoseCvKf::kVy), rate[0]);
+    pad.euler_rate = Eigen::Vector3d(rate[1], rate[2], pose(PoseCvKf::kPsiRate));
+    out.position_cov_trace_m2[static_cast<std::size_t>(k)] = pose_.xy_variance(t) + var[0];
   }
   out.valid = true;
   return true;

@@ -15,10 +15,20 @@ void OscillatorKfParams::validate() const {
     }
   };
   positive(r, "r");
+  positive(measurement_rate_hz, "measurement_rate_hz");
   positive(q, "q");
+  positive(q_offset, "q_offset");
   positive(step_s, "step_s");
   positive(match_tolerance_hz, "match_tolerance_hz");
   positive(p0_offset, "p0_offset");
+  positive(p0_oscillator, "p0_oscillator");
+}
+
+OscillatorKfParams OscillatorKfParams::heave_defaults() {
+  OscillatorKfParams p;
+  p.q = 0.001;
+  p.p0_offset = 1.0;
+  return p;
 }
 
 OscillatorBankKf::OscillatorBankKf(const OscillatorKfParams& params) : params_(params) {
@@ -96,9 +106,8 @@ bool OscillatorBankKf::reconfigure(const ComponentSet& set) {
     const int s = 1 + 2 * i;
     x_new_(s) = c.amplitude * std::cos(theta);
     x_new_(s + 1) = -c.amplitude * w * std::sin(theta);
-    const double a2 = std::max(c.amplitude * c.amplitude, 1e-12);
-    P_new_(s, s) = a2;
-    P_new_(s + 1, s + 1) = a2 * w * w;
+    P_new_(s, s) = params_.p0_oscillator;
+    P_new_(s + 1, s + 1) = params_.p0_oscillator;
   }
   n_osc_ = set.size;
   x_ = x_new_;
@@ -143,8 +152,20 @@ bool OscillatorBankKf::predict_to(double t_s) {
   if (dt > 0.0) {
     transition(dt, x_);
     transition_covariance(dt, P_);
-    const double qd = params_.q * dt / params_.step_s;
-    for (int a = 0; a < states(); ++a) P_(a, a) += qd;
+    // Qd = (Phi Qc Phi' + Qc) dt / 2 (file comment): per oscillator block, with
+    // Phi = [c, s / w; -w s, c], Phi Phi' = [c^2 + s^2 / w^2, c s (1 / w - w); ., w^2 s^2 + c^2].
+    const double h = 0.5 * params_.q * dt;
+    P_(0, 0) += params_.q_offset * dt;
+    for (int i = 0; i < n_osc_; ++i) {
+      const double w = omega_[static_cast<std::size_t>(i)];
+      const double c = std::cos(w * dt), sn = std::sin(w * dt);
+      const int k = 1 + 2 * i;
+      P_(k, k) += h * (1.0 + c * c + sn * sn / (w * w));
+      P_(k + 1, k + 1) += h * (1.0 + w * w * sn * sn + c * c);
+      const double off = h * c * sn * (1.0 / w - w);
+      P_(k, k + 1) += off;
+      P_(k + 1, k) += off;
+    }
   }
   t_s_ = t_s;
   return true;
@@ -165,7 +186,7 @@ bool OscillatorBankKf::update(double y) {
   // k_ = P H'; S = H P H' + r.
   double hph = k_(0);
   for (int i = 0; i < n_osc_; ++i) hph += k_(1 + 2 * i);
-  const double S = hph + params_.r;
+  const double S = hph + params_.grid_r();
   if (!(S > 0.0) || !std::isfinite(S)) return false;
   const double innov = y - hx;
   // x += K innov with K = P H' / S; P -= K (H P) = (P H')(P H')' / S (P symmetric).
@@ -231,7 +252,7 @@ void OscillatorBankKf::forecast(double dt_ahead_s, double& y, double& y_rate,
     for (int b = 0; b < n; ++b) row += P_(a, b) * h[static_cast<std::size_t>(b)];
     var += h[static_cast<std::size_t>(a)] * row;
   }
-  variance = var + dt / params_.step_s * params_.q * (1 + n_osc_);
+  variance = var + dt * (params_.q_offset + params_.q * n_osc_);
 }
 
 double OscillatorBankKf::amplitude(int i) const {

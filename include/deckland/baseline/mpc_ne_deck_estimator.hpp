@@ -1,37 +1,49 @@
 #pragma once
 /// @file
 /// The deck estimator and predictor of the MPC-NE baseline (Gupta et al., RA-L 2023, as
-/// compared in §5.6 of the paper): AprilTag only (no GNSS approach, no USV data over the
-/// link), waves identified online by an FFT and tracked by one oscillator-bank Kalman
-/// filter per deck degree of freedom.
+/// compared in §5.6 of the paper), as its authors' code builds it (GitHub
+/// parakhm95/usv_estiplan; issue 14): AprilTag only (no GNSS approach, no USV data over the
+/// link), the pad's x, y and heading tracked by a constant-velocity pose filter, and the waves
+/// identified online by an FFT and tracked by one oscillator-bank Kalman filter per deck
+/// degree of freedom.
 ///
-/// Pipeline (issue 5):
+/// Pipeline:
 ///  1. Each valid AprilTagMeasurement gives the pad pose in W at t_meas (the world-frame
-///     fields p_w_pad, euler_w_pad, already composed with the UAV odometry). Heave is
-///     p_w_pad.z, roll and pitch are euler_w_pad.x, .y.
-///  2. The three signals are resampled on a uniform grid at f_s (SpectrumParams) by linear
+///     fields p_w_pad, euler_w_pad, already composed with the UAV odometry). It updates the
+///     pose filter (PoseCvKf: x, y, z, heading) at t_meas. Heave is p_w_pad.z, roll and pitch
+///     are euler_w_pad.x, .y.
+///  2. The three wave signals are resampled on a uniform grid at f_s (SpectrumParams) by linear
 ///     interpolation between consecutive detections. Ticks inside a gap between detections
 ///     longer than max_interp_gap_s are not bridged: the filters only predict there and the
 ///     buffer receives the filter's prediction (so the buffer stays uniform). A gap longer
-///     than reset_after_s restarts everything.
+///     than reset_after_s restarts everything (default: never, as the original, which keeps
+///     extrapolating through any loss of the tag).
 ///  3. The grid samples feed (a) a sliding buffer of N = f_s / df samples per DOF (100 s at
-///     the published 0.01 Hz resolution) and (b) the DOF's OscillatorBankKf (predict to the
-///     tick, update with the sample).
-///  4. Once the buffer spans min_fill_s, and then every fft_period_s (published: 5 s), the
-///     SpectrumAnalyzer picks each DOF's components (5 % threshold, at most 20, published)
-///     and the filter is reconfigured with them. Before the first FFT the filters are
-///     offset-only and identified() is false.
-///  5. predict(t0) forecasts the filters to t0 + k 0.1 s, k = 0..N (the MPC horizon; the
-///     published forecast reach is about 1 s): heave, roll, pitch and their rates. The pad's
-///     x, y and yaw are the last detection's (surge, sway and yaw motion neglected, as the
-///     paper says of MPC-NE), with zero horizontal velocity and yaw rate.
+///     the original's 0.01 Hz) and (b) the DOF's OscillatorBankKf (predict to the tick,
+///     update with the sample).
+///  4. Every fft_period_s (the original's 5 s) from the first detection, once the buffer spans
+///     min_fill_s (default one period: the original's first useful FFT runs on what 5 s
+///     buffered), the SpectrumAnalyzer picks each DOF's components and the filter is
+///     reconfigured with them. Before the first FFT the filters are offset-only and
+///     identified() is false.
+///  5. predict(t0) forecasts to t0 + k 0.1 s, k = 0..N (the MPC horizon): x, y, heading and
+///     their rates from the pose filter, heave, roll, pitch and their rates from the wave
+///     filters.
+///
+/// Heave: the original's experiment.launch starts the roll and pitch filters only, though its
+/// z filter is configured (kalman_z.yaml). We run it, with those settings: the comparison
+/// lands on decks that heave by metres, and the pose filter's constant-velocity z would lag
+/// them, which would be a weakened baseline, not the authors' design intent (their landing
+/// cost needs the deck's future).
 ///
 /// Nothing allocates after construction; add() and predict() never throw.
 
 #include <array>
+#include <limits>
 #include <vector>
 
 #include "deckland/baseline/oscillator_kf.hpp"
+#include "deckland/baseline/pose_cv_kf.hpp"
 #include "deckland/baseline/wave_spectrum.hpp"
 #include "deckland/planner/deck_prediction.hpp"
 #include "deckland/sensing/measurements.hpp"
@@ -43,19 +55,31 @@ enum class DeckDof : int { kHeave = 0, kRoll = 1, kPitch = 2 };
 inline constexpr int kDeckDofs = 3;
 
 struct MpcNeDeckParams {
-  SpectrumParams spectrum{};
-  /// r, q published; kf.step_s must equal the grid period 1 / spectrum.sample_rate_hz.
+  /// The spectral settings: Hann window, mean removal, zero padding to the 100 s buffer and
+  /// local maxima above 5 % (windowed_spectrum_params()), not the original's rectangular
+  /// window over the growing buffer with its 20 strongest raw bins (SpectrumParams{}). The
+  /// original's are a defect we do not copy: while its buffer fills (the first 100 s, when
+  /// every landing of the paper's MPC-NE happened: "within 60 s") each FFT moves every bin,
+  /// its oscillators restart every 5 s from leakage bins, and the forecast is worse than none
+  /// (measured on a clean 0.5 m, 0.18 Hz heave with 3 cm tag noise, 35-90 s: 0.40 m RMS over
+  /// the 2 s horizon against 0.008 m windowed; on a 1 cm calm sea it predicted heave rates of
+  /// 5 m/s, which sent the UAV climbing). The schedule (100 s buffer, an FFT every 5 s from
+  /// the first period, at most 20 components) is the original's.
+  SpectrumParams spectrum = windowed_spectrum_params();
+  /// Roll and pitch (kalman_roll.yaml, kalman_pitch.yaml); kf.step_s must equal the grid
+  /// period 1 / spectrum.sample_rate_hz.
   OscillatorKfParams kf{};
-  double fft_period_s = 5.0;  ///< published: an FFT every 5 s [s]
-  /// Buffer span before the first FFT [s]. Design choice: 20 s holds four periods of a 5 s
-  /// wave (the bins are then 1 / 20 s = 0.05 Hz wide before zero-padding to 0.01 Hz).
-  double min_fill_s = 20.0;
+  OscillatorKfParams kf_heave = OscillatorKfParams::heave_defaults();  ///< kalman_z.yaml
+  PoseCvKfParams pose{};                                               ///< kalman_pose.yaml
+  double fft_period_s = 5.0;  ///< `fft_interval: 5.0` (fft_config.yaml) [s]
+  /// Buffer span before the first FFT [s]: one FFT period (see step 4 of the file comment).
+  double min_fill_s = 5.0;
   /// Longest detection gap bridged by interpolation [s]. Design choice: 0.5 s, a few missed
   /// 15 Hz detections (the tag model's mean burst loss is 0.5 s).
   double max_interp_gap_s = 0.5;
-  /// A gap longer than this restarts the estimator (buffers and filters) [s]. Design choice:
-  /// 10 s, two FFT periods; after that the filters' phase is no longer trustworthy.
-  double reset_after_s = 10.0;
+  /// A gap longer than this restarts the estimator (buffers and filters) [s]. Infinity: the
+  /// original never restarts (its predictors extrapolate through any gap).
+  double reset_after_s = std::numeric_limits<double>::infinity();
 
   /// @throws std::invalid_argument naming the first invalid field.
   void validate() const;
@@ -95,6 +119,7 @@ class MpcNeDeckEstimator {
   /// Components of the last FFT and the filter of a DOF.
   const ComponentSet& components(DeckDof dof) const { return sets_[static_cast<std::size_t>(dof)]; }
   const OscillatorBankKf& filter(DeckDof dof) const { return kf_[static_cast<std::size_t>(dof)]; }
+  const PoseCvKf& pose_filter() const { return pose_; }
   const MpcNeDeckParams& params() const { return params_; }
   void reset();
 
@@ -112,6 +137,7 @@ class MpcNeDeckEstimator {
   int head_ = 0;   ///< next write position in the rings
   int count_ = 0;  ///< samples in the rings
   std::array<OscillatorBankKf, kDeckDofs> kf_;
+  PoseCvKf pose_;
   std::array<ComponentSet, kDeckDofs> sets_{};
 
   bool started_ = false;
@@ -123,8 +149,6 @@ class MpcNeDeckEstimator {
   // The last accepted detection.
   double last_t_;
   std::array<double, kDeckDofs> last_y_{};
-  double last_x_ = 0.0, last_y_pos_ = 0.0, last_yaw_ = 0.0;
-  double last_cov_xy_ = 0.0;
 };
 
 }  // namespace deckland::baseline

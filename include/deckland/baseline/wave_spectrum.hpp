@@ -5,27 +5,29 @@
 /// a discrete Fourier transform of a sliding buffer of one tag-derived deck signal (roll,
 /// pitch or heave), and the selection of its strongest components.
 ///
-/// Published parameters (issue 5, from the public description of MPC-NE): 0.01 Hz
-/// resolution, a 5 % amplitude threshold, at most 20 components. The rest are our choices,
-/// documented at each field.
+/// The defaults are the authors' code (GitHub parakhm95/usv_estiplan, src/fft_estimate.cpp and
+/// config/fft_config.yaml; issue 14): a buffer of fs / 0.01 Hz samples (100 s), no mean
+/// removal (the DC bin is skipped), no window (`hanning_window: false`), no zero padding (the
+/// DFT has as many points as the buffer holds), and the 20 strongest raw bins whose amplitude
+/// exceeds 2 % of the largest bin (`fft_threshold: 0.02`; raw bins, not local maxima, so the
+/// leakage neighbours of one peak can take several slots, as in the original). Our earlier
+/// choices (a Hann window, mean removal, zero padding to the full buffer, local maxima above
+/// 5 %, a 0.03-1 Hz band) stay reachable through the fields.
 ///
 /// Transform. The buffer holds the last m samples x_0..x_{m-1} (oldest first) of the signal
-/// resampled at f_s; its capacity is N = f_s / df samples (1000 at 10 Hz and 0.01 Hz: 100 s),
-/// which is what a 0.01 Hz bin spacing needs. While it fills (m < N) the transform is the
-/// same N-point DFT of the zero-padded buffer, so the bins stay at k df. The mean is removed
-/// and a Hann window w_n applied (its first sidelobe, -31.5 dB = 2.7 %, lies under the 5 %
-/// threshold; a rectangular window's -13 dB = 22 % would not):
-///   X_k = sum_{n<m} w_n (x_n - mean) exp(-2 pi i k n / N),   k df in [f_min, f_max].
-/// It is evaluated directly (a real DFT restricted to the band: O(bins m), with a twiddle
-/// table of N entries), which equals the FFT's bins. A component x(t) = A cos(2 pi f t' + phi),
-/// t' = t - t_0, has X_k ~ (A / 2) e^{i phi} sum w_n at its bin, so
+/// resampled at f_s; its capacity is N = f_s / df samples (1000 at 10 Hz and 0.01 Hz: 100 s).
+/// The DFT length L is m (zero_pad false: bins at k f_s / m, coarse while the buffer fills, as
+/// the original's) or N (zero_pad true: bins at k df). With the optional mean removal and
+/// window w_n (rectangular: w = 1):
+///   X_k = sum_{n<m} w_n (x_n - mean) exp(-2 pi i k n / L),  1 <= k, k f_s / L in the band,
+/// evaluated directly per bin by a rotating phasor (O(bins m), no trig in the inner loop). A
+/// component x(t) = A cos(2 pi f t' + phi), t' = t - t_0, has X_k ~ (A / 2) e^{i phi} sum w_n at
+/// its bin, so
 ///   A_k = 2 |X_k| / sum w_n,   phi_k = arg X_k,   referenced to t_0 (the oldest sample).
 ///
-/// Selection. The components are the local maxima of A_k in the band (A_k > A_{k-1} and
-/// A_k >= A_{k+1}) whose amplitude is at least threshold * (largest such maximum), the
-/// strongest max_components of them, sorted by decreasing amplitude. The threshold is
-/// relative to the largest component (our reading of "a 5 % amplitude threshold").
-
+/// Selection. Candidates are every bin of the band (raw) or its local maxima (A_k > A_{k-1}
+/// and A_k >= A_{k+1}); the components are the candidates above threshold * (largest
+/// candidate), the strongest max_components of them, sorted by decreasing amplitude.
 #include <array>
 #include <span>
 #include <vector>
@@ -37,22 +39,29 @@ inline constexpr int kMaxWaveComponents = 20;  ///< published cap on the compone
 struct SpectrumParams {
   /// Rate of the uniformly resampled tag signals [Hz]. Design choice: 10 Hz is under the
   /// AprilTag detector's 15 Hz (sensing/apriltag.hpp), so nearly every sample is bracketed by
-  /// fresh detections, and its 5 Hz Nyquist is far above the wave band.
+  /// fresh detections, and its 5 Hz Nyquist is far above the wave band. (The original buffers
+  /// one sample per tag message at its camera's 35 Hz and ignores the time stamps.)
   double sample_rate_hz = 10.0;
-  double resolution_hz = 0.01;              ///< DFT bin spacing df, published [Hz]
-  double threshold = 0.05;                  ///< relative amplitude threshold, published
-  int max_components = kMaxWaveComponents;  ///< published (<= kMaxWaveComponents)
-  /// Band searched [Hz]. Design choice: 0.03 Hz (33 s) excludes the drift of the buffer mean;
-  /// 1.0 Hz (1 s) is above any ocean-wave or hull response that matters to a 2.5 m pad
-  /// (the scenarios' periods are 5-8 s) and keeps the tag noise out.
-  double min_frequency_hz = 0.03;
-  double max_frequency_hz = 1.0;
+  double resolution_hz = 0.01;  ///< df, `freq_accuracy: 0.01` (fft_config.yaml): N = fs / df
+  double threshold = 0.02;      ///< of the largest candidate, `fft_threshold: 0.02`
+  int max_components = kMaxWaveComponents;  ///< `WAVE_COMPONENTS = 20` (fft_estimate.cpp)
+  bool hann_window = false;                 ///< `hanning_window: false`
+  bool remove_mean = false;                 ///< the original skips the DC bin only
+  bool zero_pad = false;                    ///< the original's DFT is as long as the buffer
+  bool local_maxima = false;                ///< the original sorts raw bins
+  /// Band searched [Hz]: the original takes bins 1 .. L/2 - 1 (above DC, below Nyquist).
+  double min_frequency_hz = 0.0;
+  double max_frequency_hz = 5.0;
 
   /// Buffer capacity N = round(sample_rate_hz / resolution_hz).
   int buffer_samples() const;
   /// @throws std::invalid_argument naming the first invalid field.
   void validate() const;
 };
+
+/// Our earlier choices (issue 5): a Hann window, mean removal, zero padding to N, local maxima
+/// above 5 % in 0.03-1 Hz. Kept for tests and for comparison with the original settings.
+SpectrumParams windowed_spectrum_params();
 
 /// x(t) = amplitude cos(2 pi frequency (t - t_ref) + phase), t_ref given by the ComponentSet.
 struct WaveComponent {
@@ -79,21 +88,26 @@ class SpectrumAnalyzer {
   /// out.size = 0 and false is returned. Never throws, never allocates.
   bool analyze(std::span<const double> samples, double t_first_s, ComponentSet& out);
 
-  /// A_k of the last analysis for the bins first_bin() .. first_bin() + size - 1.
-  std::span<const double> amplitude_spectrum() const { return amplitude_; }
-  int first_bin() const { return first_bin_; }
-  double bin_frequency_hz(int k) const { return k * params_.resolution_hz; }
+  /// A_k of the last analysis for its bins 0 .. size - 1 (bin b at bin_frequency_hz(b)).
+  std::span<const double> amplitude_spectrum() const {
+    return std::span<const double>(amplitude_.data(), static_cast<std::size_t>(bins_));
+  }
+  /// Frequency of bin b of the last analysis [Hz].
+  double bin_frequency_hz(int b) const { return (first_bin_ + b) * bin_hz_; }
   const SpectrumParams& params() const { return params_; }
 
  private:
   SpectrumParams params_;
   int n_ = 0;
+  // The last analysis: its first DFT bin, bin count and bin spacing.
   int first_bin_ = 0;
-  std::vector<double> cos_, sin_;  ///< exp(-2 pi i j / N) for j < N
-  std::vector<double> window_;     ///< Hann window of the current length
-  std::vector<double> centred_;    ///< windowed, mean-free samples
-  std::vector<double> amplitude_;  ///< A_k over the band
+  int bins_ = 0;
+  double bin_hz_ = 0.0;
+  std::vector<double> window_;     ///< the window of the current length
+  std::vector<double> centred_;    ///< windowed (mean-free) samples
+  std::vector<double> amplitude_;  ///< A_k over the band (capacity N / 2 + 1)
   std::vector<double> phase_;      ///< phi_k over the band
+  std::vector<int> order_;         ///< candidate bins, sorted by amplitude
   int window_len_ = 0;
 };
 

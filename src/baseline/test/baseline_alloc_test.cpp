@@ -89,7 +89,7 @@ TEST(BaselineAllocation, EstimatorAndPlannerAllocateNothing) {
   const long news = g_news.load() - news_before;
   EXPECT_EQ(news, 0);
   EXPECT_GT(planned, 100);
-  EXPECT_EQ(ffts_before, 5);  // 20, 25, 30, 35, 40 s
+  EXPECT_EQ(ffts_before, 8);  // 5, 10, ..., 40 s
 }
 
 TEST(BaselineAllocation, PointMassFallbackAllocatesNothing) {

@@ -65,8 +65,8 @@ TEST(MpcNeDeckParams, Validation) {
   EXPECT_THROW(MpcNeDeckEstimator{p}, std::invalid_argument);
 }
 
-// After 20 s of tags the first FFT runs, then every 5 s; the waves are identified and the
-// forecast over the MPC horizon tracks the truth.
+// The first FFT runs one 5 s period after the first tag (the original's schedule), then every
+// 5 s; the waves are identified and the forecast over the MPC horizon tracks the truth.
 TEST(MpcNeDeckEstimator, IdentifiesAndForecastsTheDeck) {
   MpcNeDeckEstimator est;
   TagStream tags(5);
@@ -74,14 +74,14 @@ TEST(MpcNeDeckEstimator, IdentifiesAndForecastsTheDeck) {
   EXPECT_FALSE(est.predict(0.0, pred));
   EXPECT_FALSE(pred.valid);
   EXPECT_EQ(est.add(tags.next()), TagUse::kStarted);
-  while (tags.time() < 19.9) est.add(tags.next());
+  while (tags.time() < 4.9) est.add(tags.next());
   EXPECT_FALSE(est.identified());
   EXPECT_EQ(est.fft_count(), 0);
-  while (tags.time() < 20.2) est.add(tags.next());
+  while (tags.time() < 5.2) est.add(tags.next());
   EXPECT_TRUE(est.identified());
   EXPECT_EQ(est.fft_count(), 1);
   while (tags.time() < 60.2) est.add(tags.next());
-  EXPECT_EQ(est.fft_count(), 1 + 8);       // 20 s, then 25, 30, ..., 60 s
+  EXPECT_EQ(est.fft_count(), 12);          // 5, 10, ..., 60 s
   EXPECT_NEAR(est.buffer_size(), 602, 1);  // 60.1 s at 10 Hz, tick 0 included
   // Heave components: 0.18 and 0.35 Hz are the two strongest.
   const ComponentSet& heave = est.components(DeckDof::kHeave);
@@ -90,7 +90,8 @@ TEST(MpcNeDeckEstimator, IdentifiesAndForecastsTheDeck) {
   EXPECT_NEAR(heave.components[1].frequency_hz, 0.35, 0.006);
   EXPECT_NEAR(est.components(DeckDof::kRoll).components[0].frequency_hz, 0.18, 0.006);
 
-  // Forecast errors over the next 2 s, at many times between 60 and 90 s.
+  // Forecast errors over the next 2 s, at many times between 60 and 90 s (the buffer still
+  // filling, where every landing of the paper's MPC-NE happened).
   double e_heave = 0.0, e_roll = 0.0, e_pitch = 0.0, e_heave_1s = 0.0;
   int n = 0, n1 = 0;
   const DeckTruth truth;
@@ -111,10 +112,10 @@ TEST(MpcNeDeckEstimator, IdentifiesAndForecastsTheDeck) {
         e_heave_1s += std::pow(pad.p_w.z() - truth.heave(t), 2);
         ++n1;
       }
-      EXPECT_NEAR(pad.p_w.x(), 3.0, 0.05);  // last tag, constant position
-      EXPECT_NEAR(pad.p_w.y(), -2.0, 0.05);
-      EXPECT_DOUBLE_EQ(pad.euler.z(), 0.7);
-      EXPECT_DOUBLE_EQ(pad.v_w.x(), 0.0);
+      EXPECT_NEAR(pad.p_w.x(), 3.0, 0.08);  // the pose filter on a pad at rest
+      EXPECT_NEAR(pad.p_w.y(), -2.0, 0.08);
+      EXPECT_NEAR(pad.euler.z(), 0.7, 1e-3);
+      EXPECT_NEAR(pad.v_w.x(), 0.0, 0.05);
       EXPECT_GT(pred.position_cov_trace_m2[static_cast<std::size_t>(k)], 0.0);
     }
   }
@@ -122,7 +123,9 @@ TEST(MpcNeDeckEstimator, IdentifiesAndForecastsTheDeck) {
   EXPECT_LT(std::sqrt(e_heave / n), 0.15 * 0.30);
   EXPECT_LT(std::sqrt(e_heave_1s / n1), 0.15 * 0.30);
   EXPECT_LT(std::sqrt(e_roll / n), 0.15 * 0.057);
-  EXPECT_LT(std::sqrt(e_pitch / n), 0.2 * 0.035);
+  // Pitch: the original's q = 0.01 rad^2/s lets the filter follow the 0.01 rad tag noise of a
+  // 0.05 rad pitch.
+  EXPECT_LT(std::sqrt(e_pitch / n), 0.45 * 0.035);
   // The heave rate is the derivative of the heave forecast.
   ASSERT_TRUE(est.predict(tags.time(), pred));
   for (int k = 1; k + 1 < planner::kPredictionSamples; ++k) {
@@ -131,6 +134,44 @@ TEST(MpcNeDeckEstimator, IdentifiesAndForecastsTheDeck) {
                       (2.0 * mpc::kStepS);
     EXPECT_NEAR(pred.pad[static_cast<std::size_t>(k)].v_w.z(), fd, 0.05);
   }
+}
+
+/// The heave forecast RMS over the 2 s horizon between t0 and t1 of the TagStream deck.
+double heave_forecast_rms(const MpcNeDeckParams& p, double t0, double t1) {
+  MpcNeDeckEstimator est(p);
+  TagStream tags(5);
+  while (tags.time() < t0) est.add(tags.next());
+  planner::DeckPrediction pred;
+  double e = 0.0;
+  int n = 0;
+  while (tags.time() < t1) {
+    est.add(tags.next());
+    if (static_cast<int>(std::lround(tags.time() * 15.0)) % 7 != 0) continue;
+    const double tq = tags.time() + 0.06;
+    est.predict(tq, pred);
+    for (int k = 0; k < planner::kPredictionSamples; ++k) {
+      e += std::pow(pred.pad[static_cast<std::size_t>(k)].p_w.z() - tags.deck_.heave(tq + k * 0.1),
+                    2);
+      ++n;
+    }
+  }
+  return std::sqrt(e / n);
+}
+
+// Why the default spectrum is windowed: the original's rectangular window over the growing
+// buffer with raw bins restarts its oscillators at every FFT while the buffer fills, and its
+// forecast is then worse than the signal itself (RMS 0.30 m); once the 100 s buffer is full
+// the bins stop moving and it forecasts well.
+TEST(MpcNeDeckEstimator, OriginalSpectrumForecastsPoorlyWhileTheBufferFills) {
+  MpcNeDeckParams original;
+  original.spectrum = SpectrumParams{};
+  const double filling = heave_forecast_rms(original, 60.0, 90.0);
+  const double full = heave_forecast_rms(original, 110.0, 140.0);
+  const double windowed = heave_forecast_rms(MpcNeDeckParams{}, 60.0, 90.0);
+  EXPECT_GT(filling, 0.2);  // measured 0.34 m
+  EXPECT_LT(full, 0.05);    // measured 0.02 m
+  EXPECT_LT(windowed, 0.05);
+  EXPECT_GT(filling, 5.0 * windowed);
 }
 
 TEST(MpcNeDeckEstimator, RejectsInvalidAndOutOfOrderTags) {
@@ -161,35 +202,46 @@ TEST(MpcNeDeckEstimator, RejectsInvalidAndOutOfOrderTags) {
   EXPECT_FALSE(pred.valid);
 }
 
-// A tag gap shorter than reset_after_s keeps the grid (the filters predict through it); a
-// longer one restarts the estimator.
-TEST(MpcNeDeckEstimator, GapsAndRestart) {
-  MpcNeDeckEstimator est;
-  TagStream tags(9);
-  while (tags.time() < 30.0) est.add(tags.next());
-  ASSERT_TRUE(est.identified());
-  const int before = est.buffer_size();
-  // 3 s without detections.
-  while (tags.time() < 33.0) tags.next();
-  sensing::AprilTagMeasurement m;
-  do {
-    m = tags.next();
-  } while (!m.valid);
-  EXPECT_EQ(est.add(m), TagUse::kUsed);
-  EXPECT_NEAR(est.buffer_size() - before, std::round((m.t_meas - 30.0) * 10.0), 2.0);
-  EXPECT_TRUE(est.identified());
-  // The filters predicted through the gap: the heave forecast is still close to the truth.
-  planner::DeckPrediction pred;
-  ASSERT_TRUE(est.predict(m.t_meas, pred));
-  EXPECT_NEAR(pred.pad[0].p_w.z(), tags.deck_.heave(m.t_meas), 0.15);
-  // 12 s without detections: restart.
-  while (tags.time() < m.t_meas + 12.0) tags.next();
-  do {
-    m = tags.next();
-  } while (!m.valid);
-  EXPECT_EQ(est.add(m), TagUse::kStarted);
-  EXPECT_FALSE(est.identified());
-  EXPECT_EQ(est.buffer_size(), 1);
+// A tag gap keeps the grid (the filters predict through it, as the original's, which never
+// restarts); with reset_after_s set, a longer gap restarts the estimator.
+TEST(MpcNeDeckEstimator, GapsArePredictedThroughAndARestartIsOptional) {
+  for (const bool with_reset : {false, true}) {
+    MpcNeDeckParams p;
+    if (with_reset) p.reset_after_s = 10.0;
+    MpcNeDeckEstimator est(p);
+    TagStream tags(9);
+    while (tags.time() < 110.0) est.add(tags.next());  // the buffer full (see above)
+    ASSERT_TRUE(est.identified());
+    const int before = est.buffer_size();
+    // 3 s without detections.
+    while (tags.time() < 113.0) tags.next();
+    sensing::AprilTagMeasurement m;
+    do {
+      m = tags.next();
+    } while (!m.valid);
+    EXPECT_EQ(est.add(m), TagUse::kUsed);
+    EXPECT_EQ(est.buffer_size(), before);  // full: the ring turns
+    EXPECT_TRUE(est.identified());
+    // The filters predicted through the gap: the heave forecast is still close to the truth.
+    planner::DeckPrediction pred;
+    ASSERT_TRUE(est.predict(m.t_meas, pred));
+    EXPECT_NEAR(pred.pad[0].p_w.z(), tags.deck_.heave(m.t_meas), 0.15);
+    // 12 s without detections.
+    while (tags.time() < m.t_meas + 12.0) tags.next();
+    do {
+      m = tags.next();
+    } while (!m.valid);
+    if (with_reset) {
+      EXPECT_EQ(est.add(m), TagUse::kStarted);
+      EXPECT_FALSE(est.identified());
+      EXPECT_EQ(est.buffer_size(), 1);
+    } else {
+      ASSERT_TRUE(est.predict(m.t_meas, pred));  // the extrapolation before the tag
+      EXPECT_TRUE(pred.valid);
+      EXPECT_EQ(est.add(m), TagUse::kUsed);
+      EXPECT_TRUE(est.identified());
+    }
+  }
 }
 
 }  // namespace

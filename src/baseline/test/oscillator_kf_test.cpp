@@ -39,8 +39,9 @@ TEST(OscillatorKfParams, Validation) {
   EXPECT_THROW(OscillatorBankKf{p}, std::invalid_argument);
 }
 
-// The published pipeline on a known signal: the FFT of 40 s of noisy samples finds the two
-// frequencies, the filter (r = 0.05, q = 0.001) then tracks 40 s more. The oscillators'
+// The pipeline on a known signal: the (windowed) FFT of 40 s of noisy samples finds the two
+// frequencies, the filter (the original's roll settings: r = 0.05 at 35 Hz, q = 0.01) then
+// tracks 40 s more. The oscillators'
 // amplitudes, the offset and the 1 s forecast must match the noise-free signal.
 TEST(OscillatorBankKf, RecoversKnownTwoSineSignal) {
   const double fs = 10.0, dt = 1.0 / fs, sigma = 0.05;
@@ -58,7 +59,7 @@ TEST(OscillatorBankKf, RecoversKnownTwoSineSignal) {
     ASSERT_TRUE(kf.update(y));
     buf.push_back(y);
   }
-  SpectrumAnalyzer an{SpectrumParams{}};
+  SpectrumAnalyzer an{windowed_spectrum_params()};
   ComponentSet set;
   ASSERT_TRUE(an.analyze(buf, 0.0, set));
   ASSERT_EQ(set.size, 2);
@@ -151,11 +152,12 @@ TEST(OscillatorBankKf, ReconfigureCarriesMatchingOscillators) {
   kf.update(0.7);
   const double s20 = kf.state()(1), v20 = kf.state()(2), p20 = kf.covariance()(1, 1);
   const double offset = kf.offset();
-  // New set: 0.21 Hz matches 0.20 (within 0.015 Hz), 0.5 Hz is new, 0.30 Hz is dropped.
-  ASSERT_TRUE(kf.reconfigure(set_of({{0.5, 0.2, 0.3}, {0.21, 0.6, 2.0}}, 0.0)));
+  // New set: 0.2004 Hz matches 0.20 (within the original's 1 mHz), 0.5 Hz is new, 0.30 Hz is
+  // dropped.
+  ASSERT_TRUE(kf.reconfigure(set_of({{0.5, 0.2, 0.3}, {0.2004, 0.6, 2.0}}, 0.0)));
   ASSERT_EQ(kf.oscillators(), 2);
   EXPECT_NEAR(kf.offset(), offset, 1e-15);
-  EXPECT_NEAR(kf.omega(1), 2.0 * kPi * 0.21, 1e-12);
+  EXPECT_NEAR(kf.omega(1), 2.0 * kPi * 0.2004, 1e-12);
   EXPECT_DOUBLE_EQ(kf.state()(3), s20);
   EXPECT_DOUBLE_EQ(kf.state()(4), v20);
   EXPECT_DOUBLE_EQ(kf.covariance()(3, 3), p20);
@@ -164,6 +166,10 @@ TEST(OscillatorBankKf, ReconfigureCarriesMatchingOscillators) {
   EXPECT_NEAR(kf.state()(1), 0.2 * std::cos(theta), 1e-12);
   EXPECT_NEAR(kf.state()(2), -0.2 * 2.0 * kPi * 0.5 * std::sin(theta), 1e-12);
   EXPECT_DOUBLE_EQ(kf.covariance()(1, 3), 0.0);
+  EXPECT_DOUBLE_EQ(kf.covariance()(1, 1), kf.params().p0_oscillator);  // the original's 1.0
+  // 0.21 Hz is another oscillator for the original (its trunc(1000 f) differs).
+  ASSERT_TRUE(kf.reconfigure(set_of({{0.21, 0.6, 2.0}}, 0.0)));
+  EXPECT_DOUBLE_EQ(kf.covariance()(1, 1), kf.params().p0_oscillator);
   // An empty set leaves an offset-only filter.
   ASSERT_TRUE(kf.reconfigure(ComponentSet{}));
   EXPECT_EQ(kf.oscillators(), 0);

@@ -1,5 +1,6 @@
-// FFT component selection of the MPC-NE baseline (issue 5, "Must show": its FFT component
-// selection): known multi-sines with noise, the 5 % threshold and the 20-component cap.
+// FFT component selection of the MPC-NE baseline: known multi-sines with noise, the threshold
+// and the 20-component cap; the original's settings (raw bins, no window, no zero padding;
+// issue 14) and our earlier windowed ones (issue 5).
 #include "deckland/baseline/wave_spectrum.hpp"
 
 #include <gtest/gtest.h>
@@ -82,9 +83,9 @@ TEST(SpectrumAnalyzer, RecoversTwoSinesWithNoise) {
   EXPECT_GT(set.components[0].amplitude, set.components[1].amplitude);  // strongest first
 }
 
-// Off-grid frequencies land on the nearest 0.01 Hz bin.
+// Off-grid frequencies land on the nearest 0.01 Hz bin (windowed, local maxima).
 TEST(SpectrumAnalyzer, OffGridFrequencyWithinHalfABin) {
-  SpectrumAnalyzer an{SpectrumParams{}};
+  SpectrumAnalyzer an{windowed_spectrum_params()};
   const auto x =
       make_signal({{0.1234, 0.5, 0.0}, {0.2777, 0.2, 1.0}}, 1000, 10.0, 0.0, 0.0, 0.0, 2);
   ComponentSet set;
@@ -155,7 +156,7 @@ TEST(SpectrumAnalyzer, AtMostTwentyStrongest) {
 // While the buffer fills (30 s of 100 s), the zero-padded DFT keeps the 0.01 Hz bins and the
 // amplitude normalisation uses the samples present.
 TEST(SpectrumAnalyzer, PartialBufferIsZeroPadded) {
-  SpectrumAnalyzer an{SpectrumParams{}};
+  SpectrumAnalyzer an{windowed_spectrum_params()};
   const auto x = make_signal({{0.2, 0.5, 0.4}}, 300, 10.0, 5.0, 1.0, 0.01, 5);
   ComponentSet set;
   ASSERT_TRUE(an.analyze(x, 5.0, set));
@@ -167,7 +168,7 @@ TEST(SpectrumAnalyzer, PartialBufferIsZeroPadded) {
 
 // Components outside the band are ignored (a 2 Hz vibration, a 60 s drift).
 TEST(SpectrumAnalyzer, BandLimits) {
-  SpectrumAnalyzer an{SpectrumParams{}};
+  SpectrumAnalyzer an{windowed_spectrum_params()};
   const auto x = make_signal({{0.25, 0.3, 0.0}, {2.0, 1.0, 0.0}, {0.0166, 2.0, 0.0}}, 1000, 10.0,
                              0.0, 0.0, 0.0, 6);
   ComponentSet set;
@@ -178,6 +179,44 @@ TEST(SpectrumAnalyzer, BandLimits) {
   }
   ASSERT_GE(set.size, 1);
   EXPECT_NEAR(set.components[0].frequency_hz, 0.25, 1e-9);
+}
+
+// The original's settings (issue 14): the DFT is as long as the buffer, so its bins are
+// f_s / m apart while it fills; the bins run from 1 to m / 2 - 1.
+TEST(SpectrumAnalyzer, OriginalPartialBufferIsNotZeroPadded) {
+  SpectrumAnalyzer an{SpectrumParams{}};
+  const auto x = make_signal({{0.2, 0.5, 0.4}}, 300, 10.0, 5.0, 1.0, 0.01, 5);
+  ComponentSet set;
+  ASSERT_TRUE(an.analyze(x, 5.0, set));
+  ASSERT_GE(set.size, 1);
+  EXPECT_NEAR(set.components[0].frequency_hz, 0.2, 1e-9);  // bin 6 of 1 / 30 s
+  EXPECT_NEAR(set.components[0].amplitude, 0.5, 0.02);
+  EXPECT_EQ(static_cast<int>(an.amplitude_spectrum().size()), 149);  // bins 1..149
+  EXPECT_NEAR(an.bin_frequency_hz(0), 1.0 / 30.0, 1e-12);
+  // The offset stays in the skipped DC bin: no component near 0 Hz.
+  for (int i = 0; i < set.size; ++i) {
+    EXPECT_GT(set.components[static_cast<std::size_t>(i)].frequency_hz, 0.03);
+  }
+}
+
+// The original sorts raw bins: an off-grid sine's leakage neighbours (rectangular window)
+// take several of the 20 slots, all near the sine, each above 2 % of the peak.
+TEST(SpectrumAnalyzer, OriginalRawBinsKeepLeakageNeighbours) {
+  const auto x = make_signal({{0.1234, 0.5, 0.0}}, 1000, 10.0, 0.0, 0.0, 0.0, 2);
+  SpectrumAnalyzer raw{SpectrumParams{}};
+  ComponentSet set;
+  ASSERT_TRUE(raw.analyze(x, 0.0, set));
+  EXPECT_GT(set.size, 3);
+  for (int i = 0; i < set.size; ++i) {
+    const WaveComponent& c = set.components[static_cast<std::size_t>(i)];
+    EXPECT_GT(c.amplitude, 0.02 * set.components[0].amplitude) << i;
+    if (i < 4) {
+      EXPECT_NEAR(c.frequency_hz, 0.1234, 0.025) << i;
+    }
+  }
+  SpectrumAnalyzer maxima{windowed_spectrum_params()};
+  ASSERT_TRUE(maxima.analyze(x, 0.0, set));
+  EXPECT_EQ(set.size, 1);  // one local maximum
 }
 
 TEST(SpectrumAnalyzer, InvalidInputGivesNoComponents) {
