@@ -1,5 +1,6 @@
 #include "deckland/baseline/mpc_ne_planner.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -38,6 +39,8 @@ void MpcNePlannerParams::validate() const {
   check(touchdown_press_m >= 0.0 && std::isfinite(touchdown_press_m), "touchdown_press_m",
         touchdown_press_m);
   check(plan_timeout_s > 0.0 && std::isfinite(plan_timeout_s), "plan_timeout_s", plan_timeout_s);
+  check(max_closing_mps >= 0.0 && std::isfinite(max_closing_mps), "max_closing_mps",
+        max_closing_mps);
 }
 
 MpcNePlanner::MpcNePlanner(const MpcNePlannerParams& params)
@@ -81,10 +84,16 @@ bool MpcNePlanner::build_reference(const planner::UavPlanState& uav, State state
     r.a_w[i].setZero();
     r.touchdown_z[i] = pad.p_w.z() + g;
     r.tilt_sq[i] = pad.euler.x() * pad.euler.x() + pad.euler.y() * pad.euler.y();
+    r.vz_floor[i] = kNoVzFloor;
     if (landing) {
       r.p_w[i] =
           Eigen::Vector3d(pad.p_w.x(), pad.p_w.y(), pad.p_w.z() + g - params_.touchdown_press_m);
       r.v_w[i] = pad.v_w;
+      // The closing limit slows or stops the descent; it never makes the UAV climb (a wrong
+      // heave-rate forecast must not send it up).
+      if (params_.max_closing_mps > 0.0) {
+        r.vz_floor[i] = std::min(0.0, pad.v_w.z() - params_.max_closing_mps);
+      }
     } else {
       r.p_w[i] =
           Eigen::Vector3d(pad.p_w.x(), pad.p_w.y(), pad_now.p_w.z() + params_.tracking_altitude_m);

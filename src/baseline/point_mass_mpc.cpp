@@ -52,6 +52,7 @@ PointMassReference::PointMassReference() {
   heading_rate.fill(0.0);
   touchdown_z.fill(0.0);
   tilt_sq.fill(0.0);
+  vz_floor.fill(kNoVzFloor);
 }
 
 bool PointMassState::finite() const {
@@ -279,7 +280,8 @@ bool PointMassMpc::solve_axis(int a, const Eigen::Vector3d& x0, double u_prev, b
   for (int k = 0; k < N; ++k) {
     const double v_free = free(3 * k + 1);
     const double a_free = free(3 * k + 2);
-    qp.lower(k) = (-v_lo - v_free) / v_lo;
+    const double v_min = a == 2 ? std::max(-v_lo, vz_floor_(k)) : -v_lo;
+    qp.lower(k) = (v_min - v_free) / v_lo;
     qp.upper(N + k) = (v_hi - v_free) / v_hi;
     qp.lower(2 * N + k) = (-a_lo - a_free) / a_lo;
     qp.upper(3 * N + k) = (a_hi - a_free) / a_hi;
@@ -456,6 +458,7 @@ const PointMassResult& PointMassMpc::solve(double t_s, const PointMassState& x0,
   }
   for (int k = 0; k < N; ++k) {
     const auto i = static_cast<std::size_t>(k);
+    vz_floor_(k) = std::isfinite(ref.vz_floor[i]) ? ref.vz_floor[i] : kNoVzFloor;
     ref_heading_(2 * k) = x0.heading + math::wrap_angle(ref.heading[i] - x0.heading);
     ref_heading_(2 * k + 1) = ref.heading_rate[i];
   }

@@ -2,7 +2,11 @@
 /// The MPC-NE baseline on board (ne_pilot.hpp).
 #include "deckland/onboard/ne_pilot.hpp"
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
+#include <stdexcept>
+#include <string>
 
 namespace deckland::onboard {
 
@@ -23,8 +27,24 @@ PilotParams NePilot::adapted(const PilotParams& p) {
   return a;
 }
 
+void NeIntegrationParams::validate() const {
+  if (!(min_observation_s >= 0.0) || !std::isfinite(min_observation_s)) {
+    throw std::invalid_argument(
+        "NeIntegrationParams.min_observation_s: expected a time >= 0, got " +
+        std::to_string(min_observation_s));
+  }
+  if (!(tag_loss_bridge_s >= 0.0) || !std::isfinite(tag_loss_bridge_s)) {
+    throw std::invalid_argument(
+        "NeIntegrationParams.tag_loss_bridge_s: expected a time >= 0, got " +
+        std::to_string(tag_loss_bridge_s));
+  }
+}
+
 NePilot::NePilot(const NePilotParams& params)
-    : Pilot(adapted(params.pilot)), est_(params.deck), planner_(planner_params(params)) {}
+    : Pilot(adapted(params.pilot)),
+      integration_((params.integration.validate(), params.integration)),
+      est_(params.deck),
+      planner_(planner_params(params)) {}
 
 AddStatus NePilot::on_add(const sensing::UsvGnssMeasurement& /*m*/) {
   return AddStatus::kUnused;
@@ -58,8 +78,12 @@ void NePilot::on_predict(double t_s, planner::DeckPrediction& out) {
 
 void NePilot::complete_mission_input(double t_s, mission::MissionInput& in) const {
   in.t_last_link_s = t_s;
-  in.t_last_visual_s = est_.last_measurement_time();
-  in.prediction_feasible = est_.identified();
+  const double t_tag = est_.last_measurement_time();  // NaN before the first detection
+  in.t_last_visual_s =
+      std::isnan(t_tag) ? t_tag : std::min(t_s, t_tag + integration_.tag_loss_bridge_s);
+  const double span_s =
+      est_.buffer_size() / est_.params().spectrum.sample_rate_hz;  // tag data in the buffer
+  in.prediction_feasible = est_.identified() && span_s >= integration_.min_observation_s - 1e-9;
   in.pad_position_cov_trace_m2 = 0.0;
 }
 

@@ -71,6 +71,7 @@ onboard::NePilotParams ne_pilot_params(const Scenario& s) {
   n.pilot = pilot_params(s);
   n.deck = s.mpc_ne.deck;
   n.planner = s.mpc_ne.planner;
+  n.integration = s.mpc_ne.integration;
   return n;
 }
 

@@ -48,6 +48,16 @@ struct MpcNePlannerParams {
   double touchdown_press_m = 0.3;
   /// A plan older than this is not used as the model's acceleration state [s].
   double plan_timeout_s = 0.2;
+  /// Landing phase: the UAV's descent relative to the predicted deck is at most this, as a
+  /// floor vz_k >= min(0, v_deck,z(k) - max_closing_mps) beside the absolute max_descent_mps
+  /// (the floor slows or stops a descent toward a rising deck, never forces a climb) [m/s].
+  /// MPC-NE's descent limits are not public; a fair engineer who tunes it for a deck that
+  /// heaves at 2 m/s and a 1.5 m/s touchdown criterion bounds the closing speed, not the
+  /// absolute one (with only the absolute 1.5 m/s and the reference 0.3 m under a rising deck,
+  /// the closing speed reached 3 m/s: 110 impacts in the issue-14 comparison). 1.0 m/s keeps
+  /// 0.5 m/s of the criterion for the tracker's error and the prediction's; our method's
+  /// flare descends at 0.5 m/s relative. 0 disables the floor.
+  double max_closing_mps = 1.0;
 
   /// @throws std::invalid_argument naming the first invalid field.
   void validate() const;

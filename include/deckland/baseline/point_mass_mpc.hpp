@@ -154,7 +154,11 @@ struct PointMassReference {
   std::array<double, kPmHorizon> touchdown_z{};
   /// Predicted deck roll^2 + pitch^2 [rad^2].
   std::array<double, kPmHorizon> tilt_sq{};
+  /// A floor on vz_k besides -max_descent_mps (the deck-relative closing limit of the landing
+  /// phase, MpcNePlannerParams::max_closing_mps); kNoVzFloor: none [m/s].
+  std::array<double, kPmHorizon> vz_floor{};
 };
+inline constexpr double kNoVzFloor = -1.0e9;
 
 enum class PointMassStatus {
   kSolved,        ///< all four QPs solved
@@ -249,6 +253,7 @@ class PointMassMpc {
       Eigen::Matrix<double, kHeadingVars, 1>::Zero();
   // Per-solve workspaces: stacked references (p, v, a interleaved per step), the GN model.
   std::array<Eigen::Matrix<double, 3 * kPmHorizon, 1>, 3> ref_axis_{};
+  Eigen::Matrix<double, kPmHorizon, 1> vz_floor_ = Eigen::Matrix<double, kPmHorizon, 1>::Zero();
   Eigen::Matrix<double, 2 * kPmHorizon, 1> ref_heading_ =
       Eigen::Matrix<double, 2 * kPmHorizon, 1>::Zero();
   VecN zbar_ = VecN::Zero(), lin_w_ = VecN::Zero(), lin_grad_ = VecN::Zero();

@@ -17,10 +17,12 @@
 ///  - The state machine runs unchanged with these inputs (complete_mission_input()):
 ///    * t_last_link_s = now: MPC-NE needs no link, so "UAV ready" is requested && flying;
 ///    * t_last_visual_s = the estimator's last_measurement_time() (t_meas of the last
-///      accepted detection): every visual guard and timeout (USV visible / followable, the
-///      Descent measurement timeout, the Flare "pad lost") runs on MPC-NE's own tag stream;
-///    * prediction_feasible = est.identified(): MPC-NE has no landing trigger, the only extra
-///      precondition of its descent is that the waves are identified;
+///      accepted detection) plus NeIntegrationParams::tag_loss_bridge_s, at most now: every
+///      visual guard and timeout (USV visible / followable, the Descent measurement timeout,
+///      the Flare "pad lost") runs on MPC-NE's own tag stream and its prediction through loss;
+///    * prediction_feasible = est.identified() and the wave buffer spans min_observation_s:
+///      MPC-NE has no landing trigger, the only extra precondition of its descent is that the
+///      waves are identified;
 ///    * pad_position_cov_trace_m2 = 0: MPC-NE has no covariance gate;
 ///    * the pad pose and velocity (and so the height above the deck, "stable above", "pad
 ///      close") come from MPC-NE's own prediction.
@@ -49,6 +51,31 @@
 
 namespace deckland::onboard {
 
+/// How MPC-NE is flown inside our mission state machine: choices the authors' code does not
+/// make (it has no state machine), each tuned outside the comparison (issue 14; the tuning
+/// setup and its numbers are in the README's comparison section).
+struct NeIntegrationParams {
+  /// The descent may start only once the wave buffer spans this much tag data [s]. The
+  /// original's FFT runs from the first 5 s, but its bins move while the 100 s buffer fills,
+  /// and its forecast is poor then (deck_estimator_test.cpp); when its authors' landings
+  /// started is not public. 30 s: chosen on scenarios/tuning/mpc-ne-tuning.yaml (A = 0.45 m,
+  /// T = 5.5 s, campaign seed 777, 30 runs per group; the README gives the table): 5 / 30 /
+  /// 60 / 80 / 100 s gave 17 / 23 / 20 / 17 / 10 % success with the 3 s bridge; the longer
+  /// waits leave the landing's retries less of the 120 s limit.
+  double min_observation_s = 30.0;
+  /// The prediction stands in for the tag for this long after the last detection [s]: the
+  /// original's predictors extrapolate through any loss of the tag, and below about 1.3 m the
+  /// 1 m tag leaves the camera's view, so MPC-NE lands blind. Our state machine's visual
+  /// timeouts count from the end of this bridge. 3 s: chosen on the same tuning campaign
+  /// (0 / 3 / 10 s: 3 / 23 / 13 % success at 30 s of observation; without a bridge every
+  /// descent ends in the blind zone on the 1 s measurement timeout, with 10 s the blind
+  /// extrapolation of the boat's wave-driven velocity puts the feet beside the pad).
+  double tag_loss_bridge_s = 3.0;
+
+  /// @throws std::invalid_argument naming the first invalid field.
+  void validate() const;
+};
+
 struct NePilotParams {
   /// The shared parameters; MPC-NE takes its FOLLOW height, planning rate, gear height and
   /// touchdown press from them (mission h_t, planner follow_rate_hz, planner
@@ -57,6 +84,7 @@ struct NePilotParams {
   PilotParams pilot{};
   baseline::MpcNeDeckParams deck{};
   baseline::MpcNePlannerParams planner{};
+  NeIntegrationParams integration{};
 };
 
 class NePilot final : public Pilot {
@@ -94,6 +122,7 @@ class NePilot final : public Pilot {
   PlanSummary plan_summary() const override;
   void add_estimator_counters(PilotCounters& c) const override;
 
+  NeIntegrationParams integration_;
   baseline::MpcNeDeckEstimator est_;
   baseline::MpcNePlanner planner_;
   long tags_used_ = 0;

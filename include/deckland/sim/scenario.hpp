@@ -31,6 +31,7 @@
 #include "deckland/mission/mission_params.hpp"
 #include "deckland/mission/touchdown_detector.hpp"
 #include "deckland/mpc/mpc_params.hpp"
+#include "deckland/onboard/ne_pilot.hpp"
 #include "deckland/onboard/pilot.hpp"
 #include "deckland/planner/trajectory_generator.hpp"
 #include "deckland/sea/wave_field.hpp"
@@ -68,6 +69,7 @@ std::string_view to_string(Method m);
 struct MpcNeParams {
   baseline::MpcNeDeckParams deck{};
   baseline::MpcNePlannerParams planner{};
+  onboard::NeIntegrationParams integration{};
 };
 
 /// Where the mission starts.

@@ -188,6 +188,9 @@ TEST(MpcNePlanner, LandsInTheQuiescentWindowOfARollingDeck) {
   // Without the landing cost the same run touches down much earlier, on a tilted deck.
   MpcNePlannerParams no_lc;
   no_lc.mpc.alpha_landing = 0.0;
+  // Without the closing limit either: it slows the descent toward the rising deck, which
+  // here happens to delay the touchdown into the same quiet window.
+  no_lc.max_closing_mps = 0.0;
   MpcNePlanner pl(no_lc);
   const double g = no_lc.landing_gear_height_m;
   planner::UavPlanState uav = uav_at(0.5, Eigen::Vector3d(5.0, 3.0, deck.z(0.5) + 4.0 + g));
