@@ -237,6 +237,16 @@ void visit_estimator(V& v, sim::Scenario& sc) {
   auto m = v.map("estimator");
   m.boolean("use_range_finder", sc.estimator_uses_range_finder);
   m.boolean("identify_frequencies", p.identify_frequencies);
+  {
+    // The oscillators' frequencies before the first identification (three components).
+    Eigen::Vector3d prior(p.initial_frequencies.omega_radps[0],
+                          p.initial_frequencies.omega_radps[1],
+                          p.initial_frequencies.omega_radps[2]);
+    m.vec("prior_wave_frequencies_radps", prior, 0.0, 20.0);
+    m.number("measurement_noise_scale", p.measurement_noise_scale, 0.1, 10.0);
+    for (int i = 0; i < 3; ++i)
+      p.initial_frequencies.omega_radps[static_cast<std::size_t>(i)] = prior(i);
+  }
   m.number("reidentify_period_s", p.reidentify_period_s, 0.1, 1e4);
   m.number("identifier_window_s", p.identifier.window_s, 5.0, 300.0);
   m.boolean("directional_identification", p.identifier.directional);
@@ -371,6 +381,17 @@ void visit_success(V& v, sim::SuccessCriteria& s) {
   m.finish();
 }
 
+/// The MPC-NE baseline's choices that its authors' code does not fix (issue 14).
+template <class V>
+void visit_mpc_ne(V& v, sim::MpcNeParams& p) {
+  auto m = v.map("mpc_ne");
+  m.number("min_observation_s", p.integration.min_observation_s, 0.0, 100.0);
+  m.number("tag_loss_bridge_s", p.integration.tag_loss_bridge_s, 0.0, 60.0);
+  m.number("max_closing_mps", p.planner.max_closing_mps, 0.0, 10.0);
+  m.number("max_descent_mps", p.planner.mpc.max_descent_mps, 0.1, 10.0);
+  m.finish();
+}
+
 /// One injected fault (sim::FaultSpec): its type, its start (`at_s`, or `on` a mission state
 /// with `delay_s`), `duration_s` (absent: to the end of the run) and the type's parameters.
 /// `magnitude` is in the type's unit (sim::magnitude_range), degrees for boat_turn.
@@ -469,6 +490,7 @@ void visit_scenario(V& v, sim::Scenario& s, std::string& description) {
   visit_mission(v, s);
   visit_planner(v, s.planner, s.plan_init, s.disturbance_observer);
   visit_mpc(v, s.mpc);
+  visit_mpc_ne(v, s.mpc_ne);
   visit_success(v, s.success);
   v.list("faults", s.faults, [](auto& m, sim::FaultSpec& f) { visit_fault(m, f); });
 }

@@ -142,6 +142,9 @@ UsvEstimator::UsvEstimator(const UsvEstimatorParams& p)
     if (!std::isfinite(w) || w < 0.0 || w > 20.0)
       bad("initial_frequencies must be in [0, 20] rad/s (0 = inactive)");
   }
+  if (!(p.measurement_noise_scale > 0.0) || !std::isfinite(p.measurement_noise_scale)) {
+    bad("measurement_noise_scale must be a positive factor");
+  }
   freq_ = p.initial_frequencies;
   model_ = discretize(p.model, freq_, p.dt_s);
   refresh_accel_rows();

@@ -74,7 +74,10 @@ void UsvEstimator::update(Channel ch, Entry& e, int sub, Fn&& innovation, const 
     H.col(j) = -(a - b) / (2.0 * h);
   }
   const Eigen::Matrix<double, kNs, M> PHt = P_ * H.transpose();
-  MatM S = H * PHt + R;
+  // The filter's noise model: the sensor's reported covariance, scaled by
+  // measurement_noise_scale^2 (1: as the sensor reports it).
+  const double ns = params_.measurement_noise_scale;
+  MatM S = H * PHt + (ns * ns) * R;
   S = (0.5 * (S + S.transpose())).eval();
   const Eigen::LLT<MatM> llt(S);
   // The gate decides on the first pass; re-propagation repeats that decision, so a

@@ -120,11 +120,18 @@ struct ChannelCounters {
 
 struct UsvEstimatorParams {
   UsvModelParams model{};
-  /// Oscillator frequencies before the first identification [rad/s]: the VRX CWR
-  /// components of the Moderate sea (T = 5 s, s = 1.5: omega_p * s^{1/2}, omega_p,
-  /// omega_p * s^{-1/2}).
-  WaveFrequencies initial_frequencies{{1.5391, 1.2566, 1.0260}};
+  /// Oscillator frequencies before the first identification [rad/s] (scenario key
+  /// estimator.prior_wave_frequencies_radps). A generic spread, not any scenario's sea: periods
+  /// of 4, 6 and 9 s span the seas of Table 2 (Slight to Rough, the comparison's 3-8 s) (issue
+  /// 14; it used to be the Moderate sea's own components, a prior no real user has).
+  WaveFrequencies initial_frequencies{{1.5708, 1.0472, 0.6981}};
   WaveIdentifierParams identifier{};
+  /// The filter's measurement noise relative to what each measurement reports: every R is
+  /// the reported covariance times this squared (a standard-deviation factor). 1 trusts the
+  /// sensors' own models, which the simulator knows exactly; a real filter does not (issue
+  /// 14: the campaigns' noise-mismatch groups run 0.5 and 1.5). Scenario key
+  /// estimator.measurement_noise_scale.
+  double measurement_noise_scale = 1.0;
   bool identify_frequencies = true;          ///< run the online identification
   double reidentify_period_s = 10.0;         ///< [s]
   double frequency_change_tol_radps = 0.01;  ///< re-discretise only for larger changes

@@ -71,6 +71,20 @@ TEST(Estimate, DriftModerateReportAndPredictionBeatsConstantVelocity) {
   }
   EXPECT_GE(r["wave_frequencies"]["identifications"].get<int>(), 1);
   EXPECT_EQ(r["wave_frequencies"]["true_components"].size(), 3U);
+
+  // The RMSE band against the paper (its acceptance): each visual RMSE within a factor of 3
+  // of the paper's (better by more than 3 would mean the sensors or the sea are too kind;
+  // worse by more than 3 a broken estimator), the boat rolling and pitching by degrees, and
+  // the 1 s pad-z prediction at most half the constant-velocity one's error.
+  const nlohmann::json& acc = r["acceptance"];
+  EXPECT_FALSE(acc["visual_more_than_3x_better_than_paper"].get<bool>());
+  for (const char* k : {"position_m", "attitude_rad", "velocity_mps", "euler_rate_radps"}) {
+    const double ratio = number(acc["visual_rmse_over_paper"][k]);
+    EXPECT_GE(ratio, 1.0 / 3.0) << k;
+    EXPECT_LE(ratio, 3.0) << k;
+  }
+  EXPECT_TRUE(acc["roll_pitch_several_deg"].get<bool>());
+  EXPECT_TRUE(acc["pad_z_1s_at_most_half_of_constant_velocity"].get<bool>());
 }
 
 TEST(Estimate, DeterministicPerSeed) {
