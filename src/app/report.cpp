@@ -181,6 +181,19 @@ Report build_report(const std::string& dir) {
       }
       g.aborted_landings += static_cast<long>(aborted);
     }
+    if (const double b = r.metrics[metric_index("post_bounced")]; std::isfinite(b)) {
+      auto flag = [&](std::string_view name) { return r.metrics[metric_index(name)] > 0.5; };
+      ReportGroup::PostContact& pc = g.post;
+      ++pc.judged;
+      pc.bounced += flag("post_bounced");
+      pc.tipped_over += flag("post_tipped_over");
+      pc.slid_off += flag("post_slid_off");
+      pc.hull_contact += flag("post_hull_contact");
+      pc.water_contact += flag("post_water_contact");
+      pc.settled += std::isfinite(r.metrics[metric_index("post_settle_time_s")]);
+      const double bounce = r.metrics[metric_index("post_bounce_m")];
+      if (std::isfinite(bounce)) pc.max_bounce_m = std::max(pc.max_bounce_m, bounce);
+    }
     if (!r.touchdown) continue;
     ++g.touchdowns;
     for (std::size_t m = 0; m < kMetricNames.size(); ++m) {
@@ -197,6 +210,8 @@ Report build_report(const std::string& dir) {
     per[g].vertical_impact_velocity_mps = stats("vertical_impact_velocity_mps");
     per[g].roll_error_deg = stats("roll_error_deg");
     per[g].pitch_error_deg = stats("pitch_error_deg");
+    per[g].post.settle_time_s = stats("post_settle_time_s");
+    per[g].pad_estimate_error_m = stats("pad_estimate_error_m");
   }
   // Setups in the order of their first group; groups grouped by setup.
   for (const ReportGroup& g : per) {
@@ -258,6 +273,28 @@ std::string format_report_markdown(const Report& rep) {
   out +=
       "\nRuns per outcome (the first failed criterion; safe_abort: the mission gave up and "
       "the UAV held safely, not a success).\n";
+  // After the first deck contact: what the touchdown metrics alone do not see.
+  bool any_post = false;
+  for (const ReportGroup& g : rep.groups) any_post = any_post || g.post.judged > 0;
+  if (any_post) {
+    out +=
+        "\n| setup | method | deck contacts | bounced | tipped over | slid off | hull later | "
+        "water later | settled | settle time median [s] | largest bounce [m] | pad estimate "
+        "error mean [m] |\n|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+    for (const ReportGroup& g : rep.groups) {
+      const ReportGroup::PostContact& pc = g.post;
+      out +=
+          fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n", g.setup,
+                      g.method, pc.judged, pc.bounced, pc.tipped_over, pc.slid_off, pc.hull_contact,
+                      pc.water_contact, pc.settled, cell(pc.settle_time_s.median, 2),
+                      pc.judged > 0 ? cell(pc.max_bounce_m, 3) : std::string("-"),
+                      cell(g.pad_estimate_error_m.mean, 3));
+    }
+    out +=
+        "\nAfter the first deck contact (judged to the end): each event counted whatever the "
+        "outcome (a first contact that already failed may also bounce); settled: four feet on "
+        "the pad, motors idle, not sliding, for the hold.\n";
+  }
   if (rep.success_criteria.is_object() && rep.success_criteria.contains("rule") &&
       rep.success_criteria["rule"].is_string()) {
     out += fmt::format("Success: {}.\n", rep.success_criteria["rule"].get<std::string>());
@@ -293,7 +330,18 @@ nlohmann::json report_json(const Report& rep) {
            {"vertical_impact_velocity_mps", stat_json(g.vertical_impact_velocity_mps, "max")},
            {"roll_error_deg", stat_json(g.roll_error_deg, "std")},
            {"pitch_error_deg", stat_json(g.pitch_error_deg, "std")},
-           {"outcomes", outcomes_json(g)}});
+           {"outcomes", outcomes_json(g)},
+           {"post_contact",
+            {{"judged", g.post.judged},
+             {"bounced", g.post.bounced},
+             {"tipped_over", g.post.tipped_over},
+             {"slid_off", g.post.slid_off},
+             {"hull_contact", g.post.hull_contact},
+             {"water_contact", g.post.water_contact},
+             {"settled", g.post.settled},
+             {"max_bounce_m", g.post.max_bounce_m},
+             {"settle_time_s", stat_json(g.post.settle_time_s, "max")}}},
+           {"pad_estimate_error_m", stat_json(g.pad_estimate_error_m, "max")}});
     }
     setups.push_back({{"setup", s}, {"methods", methods}});
   }

@@ -41,6 +41,16 @@ struct ReportGroup {
   /// Runs per outcome (runs.csv "outcome"), in kOutcomeOrder; outcomes no run had are left
   /// out. A name outside kOutcomeOrder is a malformed runs.csv (build_report throws).
   std::vector<std::pair<std::string, int>> outcomes;
+  /// After the first deck contact (runs.csv post_*; runs without a judged contact left out):
+  /// the contacts judged, how many had each event, how many settled, and the largest bounce.
+  struct PostContact {
+    int judged = 0, bounced = 0, tipped_over = 0, slid_off = 0, hull_contact = 0, water_contact = 0,
+        settled = 0;
+    double max_bounce_m = 0.0;
+    SummaryStats settle_time_s{};
+  } post{};
+  /// |estimated - true pad position| at the first contact [m].
+  SummaryStats pad_estimate_error_m{};
   int failures() const { return runs - successes; }
   double success_rate() const;  ///< NaN without runs
 };

@@ -58,17 +58,16 @@ struct NeIntegrationParams {
   /// The descent may start only once the wave buffer spans this much tag data [s]. The
   /// original's FFT runs from the first 5 s, but its bins move while the 100 s buffer fills,
   /// and its forecast is poor then (deck_estimator_test.cpp); when its authors' landings
-  /// started is not public. 30 s: chosen on scenarios/tuning/mpc-ne-tuning.yaml (A = 0.45 m,
-  /// T = 5.5 s, campaign seed 777, 30 runs per group; the README gives the table): 5 / 30 /
-  /// 60 / 80 / 100 s gave 17 / 23 / 20 / 17 / 10 % success with the 3 s bridge; the longer
-  /// waits leave the landing's retries less of the 120 s limit.
-  double min_observation_s = 30.0;
+  /// started is not public. 60 s: chosen on scenarios/tuning/mpc-ne-tuning.yaml (A = 0.45 m,
+  /// T = 5.5 s, campaign seed 777, 30 runs per group; the README gives the table): with the
+  /// 3 s bridge, 5 / 30 / 60 / 80 / 100 s gave 20 / 30 / 47 / 17 / 23 % success.
+  double min_observation_s = 60.0;
   /// The prediction stands in for the tag for this long after the last detection [s]: the
   /// original's predictors extrapolate through any loss of the tag, and below about 1.3 m the
   /// 1 m tag leaves the camera's view, so MPC-NE lands blind. Our state machine's visual
   /// timeouts count from the end of this bridge. 3 s: chosen on the same tuning campaign
-  /// (0 / 3 / 10 s: 3 / 23 / 13 % success at 30 s of observation; without a bridge every
-  /// descent ends in the blind zone on the 1 s measurement timeout, with 10 s the blind
+  /// (0 / 3 / 10 s: 13 / 47 / 17 % success at 60 s of observation; without a bridge most
+  /// descents end in the blind zone on the 1 s measurement timeout, with 10 s the blind
   /// extrapolation of the boat's wave-driven velocity puts the feet beside the pad).
   double tag_loss_bridge_s = 3.0;
 

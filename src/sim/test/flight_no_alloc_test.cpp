@@ -85,7 +85,7 @@ TEST(FlightNoAlloc, MpcNeWorldStepAllocatesNothing) {
   s.start_phase = StartPhase::kFollow;
   s.waves.amplitude_m = 0.01;  // the calm preset (sea::SeaState::kCalm)
   s.waves.period_s = 1.0;
-  s.time_limit_s = 60.0;
+  s.time_limit_s = 100.0;  // the first descent waits for 60 s of tag data
   World w(s, 11);
   const long before = g_allocations.load();
   while (w.step()) {

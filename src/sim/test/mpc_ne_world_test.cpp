@@ -21,7 +21,8 @@ Scenario calm_mpc_ne() {
   s.method = Method::kMpcNe;
   s.start_phase = StartPhase::kFollow;
   s.waves = sea::sea_state_preset(sea::SeaState::kCalm);
-  s.time_limit_s = 60.0;
+  // The first descent waits for NeIntegrationParams::min_observation_s (60 s) of tag data.
+  s.time_limit_s = 100.0;
   return s;
 }
 
@@ -69,6 +70,7 @@ TEST(MpcNeWorld, LandsInACalmSea) {
   // data, and the tag is first seen after t = 0 (no boat history for MPC-NE).
   const double t_descent = first_event_time(r, State::kDescent);
   EXPECT_GE(t_descent, s.mpc_ne.deck.min_fill_s);
+  EXPECT_GE(t_descent, s.mpc_ne.integration.min_observation_s);
   EXPECT_NEAR(m.landing_duration_s, r.first_contact_time_s - t_descent, 1e-9);
   EXPECT_GE(r.counters.wave_identifications, 1);
 
