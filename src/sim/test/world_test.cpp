@@ -2,6 +2,7 @@
 // sea, determinism, touchdown detection against the contact ground truth, failures.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <bit>
 #include <cmath>
 #include <cstdint>
@@ -127,6 +128,38 @@ TEST_F(WorldLanding, TouchdownDetectedShortlyAfterFirstContact) {
     EXPECT_GE(r->landed_time_s, r->touchdown_detected_time_s);
     EXPECT_LT(r->landed_time_s - r->touchdown_detected_time_s, 0.05);  // next mission cycle
   }
+}
+
+// Several seeds of the Moderate sea against bounds near what they measure, not the success
+// criterion's (issue 14): the touchdown errors, and the landing judged to its end.
+TEST(WorldLandingSeeds, ModerateSeaErrorsNearTheMeasuredValues) {
+  double sum_pos = 0.0, sum_roll2 = 0.0, sum_pitch2 = 0.0, max_pos = 0.0, max_impact = 0.0;
+  int n = 0;
+  for (const std::uint64_t seed : {41u, 42u, 43u, 44u}) {
+    const RunResult r = run_landing(moderate_scenario(), seed);
+    ASSERT_TRUE(r.success) << seed << " " << to_string(r.outcome);
+    const LandingMetrics& m = r.metrics;
+    sum_pos += m.position_error_m;
+    max_pos = std::max(max_pos, m.position_error_m);
+    sum_roll2 += m.roll_error_deg * m.roll_error_deg;
+    sum_pitch2 += m.pitch_error_deg * m.pitch_error_deg;
+    max_impact = std::max(max_impact, m.vertical_impact_velocity_mps);
+    ++n;
+    // Judged to the end: settled, nothing after the contact.
+    EXPECT_TRUE(r.post_contact.judged) << seed;
+    EXPECT_TRUE(r.post_contact.settled) << seed;
+    EXPECT_EQ(r.post_contact.events, 0) << seed;
+    EXPECT_LT(r.post_contact.max_bounce_m, 0.02) << seed;
+    EXPECT_LT(r.post_contact.slide_m, 0.05) << seed;
+    EXPECT_LT(r.post_contact.settle_time_s, 1.0) << seed;
+  }
+  // Measured (seeds 41-44): position mean 0.093 m, max 0.117 m; roll / pitch RMS 0.67 / 1.28
+  // deg; impact max 0.57 m/s. The drift-moderate campaign's means are 0.100-0.112 m.
+  EXPECT_LT(sum_pos / n, 0.15) << "mean position error";
+  EXPECT_LT(max_pos, 0.2);
+  EXPECT_LT(std::sqrt(sum_roll2 / n), 2.5);
+  EXPECT_LT(std::sqrt(sum_pitch2 / n), 2.5);
+  EXPECT_LT(max_impact, 0.8);
 }
 
 // Bitwise comparison of everything a RunResult holds that is a number.
