@@ -93,6 +93,7 @@ void MissionStateMachine::evaluate_guards(const MissionInput& in) {
   g.landing_conditions = g.pad_close && g.prediction_feasible && g.covariance_ok;
   g.flare_height_reached = h < profile_.flare_height_m;
   g.touchdown = in.touchdown_detected;
+  g.touchdown_suspected = in.touchdown_suspected && !in.touchdown_detected;
   g.over_pad = d < p.over_pad_radius_m;
   g.below_min_altitude = z < p.min_altitude_m;
   g.stable_above_held = false;
@@ -211,6 +212,9 @@ bool MissionStateMachine::evaluate_transition(const MissionInput& in, Target& ta
     }
 
     case State::kFlare: {
+      // Feet probably on the deck: no fallback until the detector decides (at most its
+      // persistence time).
+      if (g.touchdown_suspected) return false;
       if (!fresh(t, in.t_last_visual_s, p.flare_measurement_timeout_s)) {
         return go(State::kTracking, Reason::kPadLost);
       }

@@ -228,6 +228,7 @@ void Pilot::run_cycle(const CycleInput& in) {
   }
   complete_mission_input(t, mi);
   mi.touchdown_detected = detector_.touchdown();
+  mi.touchdown_suspected = !detector_.touchdown() && std::isfinite(detector_.candidate_since_s());
   const mission::MissionOutput mo = msm_.update(mi);
   out_.status = CycleStatus::kOk;
   out_.state = msm_.state();

@@ -38,6 +38,12 @@ struct MissionInput {
   /// The predicted USV trajectory is feasible for the UAV (see evaluate_feasibility()).
   bool prediction_feasible = false;
   bool touchdown_detected = false;  ///< TouchdownDetector output (never simulator contact)
+  /// The detector has the votes of a touchdown and waits for their persistence
+  /// (TouchdownStatus::kCandidate). In Flare it holds the fallbacks: a UAV whose feet are
+  /// probably on the deck must not be flown away from it on a timeout (issue 14: measured,
+  /// a pad-lost timeout 0.09 s after the first contact lifted a landed UAV 0.29 m and tipped
+  /// it over; the old first-contact judgement had called it a success).
+  bool touchdown_suspected = false;
 };
 
 /// One transition.
@@ -81,6 +87,7 @@ struct GuardStatus {
   bool landing_conditions_held = false;
   bool flare_height_reached = false;
   bool touchdown = false;
+  bool touchdown_suspected = false;
   bool over_pad = false;
   bool below_min_altitude = false;
   double horizontal_distance_m = detail::kNaN;  ///< |p_uav - p_pad| in x, y

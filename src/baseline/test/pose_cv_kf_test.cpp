@@ -146,8 +146,9 @@ TEST(PoseCvKf, RejectsInvalidInputAndParams) {
   EXPECT_FALSE(kf.update(0.0, Eigen::Vector3d::Zero(), 0.0));  // not started
   kf.start(1.0, Eigen::Vector3d(1, 2, 3), 0.5);
   EXPECT_FALSE(kf.update(0.5, Eigen::Vector3d(1, 2, 3), 0.5));  // out of order
-  EXPECT_FALSE(kf.update(2.0, Eigen::Vector3d(NAN, 2, 3), 0.5));
-  EXPECT_FALSE(kf.update(2.0, Eigen::Vector3d(1, 2, 3), NAN));
+  EXPECT_FALSE(
+      kf.update(2.0, Eigen::Vector3d(std::numeric_limits<double>::quiet_NaN(), 2, 3), 0.5));
+  EXPECT_FALSE(kf.update(2.0, Eigen::Vector3d(1, 2, 3), std::numeric_limits<double>::quiet_NaN()));
   EXPECT_TRUE(kf.update(2.0, Eigen::Vector3d(1, 2, 3), 0.5 + 2.0 * std::numbers::pi));
   EXPECT_NEAR(kf.state()(PoseCvKf::kPsi), 0.5, 1e-9);  // unwrapped to the state's branch
   PoseCvKfParams bad;

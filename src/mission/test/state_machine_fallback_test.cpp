@@ -169,6 +169,25 @@ TEST(FallbackFlare, PadLost) {
   EXPECT_EQ(h.sm.aborted_landings(), 1);
 }
 
+// A suspected touchdown (the detector's votes, awaiting persistence) holds the flare's
+// fallbacks: the pad-lost timeout passes without a transition; once the suspicion ends the
+// fallback fires at once.
+TEST(FallbackFlare, SuspectedTouchdownHoldsThePadLostFallback) {
+  Harness h;
+  h.drive_to(State::kFlare);
+  const double t_meas = h.t();
+  h.run_no_transition(h.params.flare_measurement_timeout_s + 0.5,
+                      with(kFlaring, [t_meas](MissionInput& in) {
+                        in.t_last_visual_s = t_meas;
+                        in.touchdown_suspected = true;
+                      }));
+  const MissionOutput o = h.run_until_transition(
+      0.1, with(kFlaring, [t_meas](MissionInput& in) { in.t_last_visual_s = t_meas; }));
+  ASSERT_TRUE(o.transitioned);
+  EXPECT_EQ(o.event.reason, Reason::kPadLost);
+  EXPECT_LE(o.event.t_s - t_meas, h.params.flare_measurement_timeout_s + 0.5 + 2 * kDt);
+}
+
 TEST(FallbackFlare, DeckFallingAwayReturnsToDescentWithHysteresis) {
   Harness h;
   h.drive_to(State::kFlare);
