@@ -9,7 +9,8 @@
 /// What MPC-NE's estimator sees: the valid AprilTag detections, in arrival order, and
 /// nothing else. No GNSS and no USV IMU (MPC-NE has no link: those packets are kUnused), no
 /// UVDAR, no range finder, and no boat history before the mission: the waves are identified
-/// from the tag alone, so the first FFT comes min_fill_s (20 s) after the first detection.
+/// from the tag alone, so the first FFT comes min_fill_s (5 s) after the first detection, and
+/// the first descent waits for NeIntegrationParams::min_observation_s (60 s) of tag data.
 /// The UAV starts in view of the tag (sim::StartPhase::kFollow, which sim::Scenario requires
 /// for this method: MPC-NE cannot approach a boat it does not see, §5.6).
 ///
