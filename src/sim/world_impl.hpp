@@ -98,8 +98,6 @@ struct World::Impl {
   bool deck_contact_done = false;
   /// After the first deck contact: the landing judged to its end (post_contact.hpp).
   PostContactJudge post_judge;
-  bool hull_touched = false;
-  bool water_touched = false;
   bool aborted = false;  ///< the state machine is in Aborted: the safe hold is being checked
   long fault_dropped = 0;
   RunResult result;

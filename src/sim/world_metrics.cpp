@@ -30,13 +30,12 @@ void World::Impl::check_contact() {
     }
     return;
   }
-  if (water_now && !water_touched) {
-    water_touched = true;
+  // Before a deck contact, a forbidden water or hull contact ends the run at once.
+  if (water_now) {
     end_on_contact("water", Outcome::kWaterContact);
     return;
   }
-  if (hull_now && !hull_touched) {
-    hull_touched = true;
+  if (hull_now) {
     end_on_contact("hull", Outcome::kHullContact);
     return;
   }
