@@ -25,9 +25,13 @@ struct ApproachGuide {
 /// profile's v_la, v_fa, flare height and guide acceleration. With in_flare the guide is at
 /// v_fa from the start; otherwise it changes to v_fa once it is below the flare height.
 /// floor_m is its lowest height; at it the guide's rate is 0 (the feet pressed onto the
-/// deck).
+/// deck). hold_m (touchdown timing, planner/touchdown_timing.hpp) is a height the guide
+/// stops at: above it its speed is at most sqrt(2 a (h - hold_m)), a stop at the guide
+/// acceleration a; at it the rate is 0; below it, it does not climb back but holds where it
+/// is.
 ApproachGuide approach_guide(double h0_m, double v0_mps, bool in_flare,
                              const mission::LandingProfile& profile,
-                             double floor_m = -std::numeric_limits<double>::infinity());
+                             double floor_m = -std::numeric_limits<double>::infinity(),
+                             double hold_m = -std::numeric_limits<double>::infinity());
 
 }  // namespace deckland::planner

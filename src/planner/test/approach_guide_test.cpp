@@ -36,6 +36,25 @@ TEST(ApproachGuide, StartsAtTheUavsSpeedAndReachesVlaAtTheSetAcceleration) {
   EXPECT_NEAR(g.feet_height_m[19], 6.0 - 0.25 - 1.5, 1e-9);
 }
 
+TEST(ApproachGuide, AHoldStopsItAtTheHoldHeightWithinTheGuideAcceleration) {
+  // Touchdown timing's hold: from 2.5 m at v_la toward a hold at 1.35 m, the guide brakes
+  // at no more than the guide acceleration, stops at the hold and stays there.
+  const mission::LandingProfile p = profile_1m();
+  const double hold = 1.35;
+  const ApproachGuide g = approach_guide(2.5, -1.0, false, p, -0.3, hold);
+  double v_prev = -1.0;
+  for (int k = 0; k < mpc::kHorizon; ++k) {
+    const auto i = static_cast<std::size_t>(k);
+    EXPECT_GE(g.feet_height_m[i], hold - 1e-12) << "stage " << k;
+    EXPECT_LE(std::abs(g.rate_mps[i] - v_prev), p.guide_accel_mps2 * kDt + 1e-9) << "stage " << k;
+    v_prev = g.rate_mps[i];
+  }
+  EXPECT_NEAR(g.feet_height_m[19], hold, 1e-9);
+  EXPECT_EQ(g.rate_mps[19], 0.0);
+  // Without the hold the same guide is well below it by then.
+  EXPECT_LT(approach_guide(2.5, -1.0, false, p, -0.3).feet_height_m[19], 1.0);
+}
+
 TEST(ApproachGuide, SlowsToVfaBelowTheFlareHeightAndStopsAtTheFloor) {
   const mission::LandingProfile p = profile_1m();
   const double floor_m = -0.3;
