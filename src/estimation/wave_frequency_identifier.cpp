@@ -48,6 +48,20 @@ void WaveFrequencyIdentifier::clear() {
   last_t_ = 0.0;
 }
 
+void WaveFrequencyIdentifier::copy_samples_from(const WaveFrequencyIdentifier& other,
+                                                double t_start) {
+  if (other.params_.sample_rate_hz != params_.sample_rate_hz) {
+    throw std::invalid_argument("WaveFrequencyIdentifier::copy_samples_from: sample rates differ");
+  }
+  int first = 0;
+  while (first < other.count_ && other.at(first).t < t_start) ++first;
+  head_ = 0;
+  count_ = 0;
+  for (int i = first; i < other.count_; ++i)
+    ring_[static_cast<std::size_t>(count_++)] = other.at(i);
+  last_t_ = other.last_t_;
+}
+
 const WaveFrequencyIdentifier::Sample& WaveFrequencyIdentifier::at(int i) const {
   return ring_[static_cast<std::size_t>((head_ + i) % kMaxIdentifierSamples)];
 }

@@ -120,6 +120,11 @@ class WaveFrequencyIdentifier {
   /// Not valid if the samples span less than min_coverage of the window.
   WaveIdResult identify(double t_end) const;
 
+  /// Replaces this identifier's samples by those of `other` from t_start on (no
+  /// allocation): a snapshot for an identification elsewhere (wave_identification_job.hpp).
+  /// @throws std::invalid_argument if the two have different sample rates.
+  void copy_samples_from(const WaveFrequencyIdentifier& other, double t_start);
+
   void clear();
   int size() const { return count_; }
   const WaveIdentifierParams& params() const { return params_; }

@@ -1,4 +1,5 @@
 #include "deckland/estimation/wave_frequency_identifier.hpp"
+#include "deckland/estimation/wave_identification_job.hpp"
 
 #include <gtest/gtest.h>
 
@@ -230,6 +231,37 @@ TEST(WaveFrequencyIdentifier, EncounterFrequencyIsTheDopplerShift) {
   EXPECT_NEAR(encounter_frequency(w, 0.0, {2.0, 0.0}, 9.81), w - 2.0 * k, 1e-12);
   EXPECT_NEAR(encounter_frequency(w, 0.0, {0.0, 2.0}, 9.81), w, 1e-12);
   EXPECT_NEAR(encounter_frequency(w, 0.0, {20.0, 0.0}, 9.81), 20.0 * k - w, 1e-12);
+}
+
+TEST(WaveIdentificationJob, ASnapshotIdentifiesAsTheLiveIdentifierDoes) {
+  // A long history (400 s: the ring holds much more than the 120 s directional window)
+  // copied into a job gives the identification of the identifier itself, bit for bit,
+  // directional or not; the live identifier goes on taking samples meanwhile.
+  for (const bool directional : {true, false}) {
+    WaveIdentifierParams p;
+    p.directional = directional;
+    WaveFrequencyIdentifier live(p);
+    feed_moving(live, kModerate, 2.0, 0.7, 30.0, 400.0, 0.002, 21);
+    const WaveIdResult expected = live.identify(400.0);
+    ASSERT_TRUE(expected.valid);
+    EXPECT_EQ(expected.directional, directional);
+    WaveIdentificationJob job(p);
+    job.prepare(live, 400.0, 401.0);
+    live.add_sample(400.1, 0.0, 0.0, 9.81);  // the estimator goes on
+    job.run();
+    const WaveIdResult& r = job.result();
+    ASSERT_TRUE(r.valid);
+    EXPECT_EQ(r.directional, expected.directional);
+    EXPECT_EQ(r.peaks, expected.peaks);
+    EXPECT_EQ(r.samples_used, expected.samples_used);
+    for (std::size_t k = 0; k < 3; ++k) {
+      EXPECT_EQ(r.frequencies.omega_radps[k], expected.frequencies.omega_radps[k]);
+      EXPECT_EQ(r.direction_rad[k], expected.direction_rad[k]);
+      EXPECT_EQ(r.power[k], expected.power[k]);
+    }
+    EXPECT_EQ(job.t_due_s(), 401.0);
+    EXPECT_EQ(job.t_end_s(), 400.0);
+  }
 }
 
 }  // namespace
