@@ -95,6 +95,8 @@ struct LandingMpc::Workspace {
   /// warm shifted to the current solve's stages.
   std::array<ActiveConstraint, kNc + kNv> warm_shifted{};
   bool has_prev = false;
+  double prev_t = 0.0;    ///< the time of the plan prev_du belongs to
+  int capped_in_row = 0;  ///< consecutive solves stopped at the real-time cap
   // The yaw-aligned frame of the current solve.
   Eigen::Vector3d p0 = Eigen::Vector3d::Zero();
   double psi0 = 0.0;
@@ -306,8 +308,14 @@ MpcResult LandingMpc::solve(double t_s, const math::Vector12& x0_w, const Eigen:
   if (external_solver_ != nullptr) {
     info = external_solver_->solve(qp, w.x);
   } else {
+    // The real-time cap, unless the last solves already stopped at it (MpcParams).
+    const bool capped = w.capped_in_row < params_.max_capped_in_row;
+    const int cap = capped ? std::min(params_.realtime_iterations, params_.max_iterations)
+                           : params_.max_iterations;
+    if (w.solver.settings().max_iterations != cap) w.solver.set_max_iterations(cap);
     w.solver.set_warm_start(shifted_working_set(t_s));
     info = w.solver.solve(qp, w.x);
+    w.capped_in_row = info.status == QpStatus::kIterationLimit && capped ? w.capped_in_row + 1 : 0;
   }
   out.qp_status = info.status;
   out.iterations = info.iterations;
@@ -329,6 +337,7 @@ MpcResult LandingMpc::solve(double t_s, const math::Vector12& x0_w, const Eigen:
   out.max_slack = w.x.tail<kNumSlack>().maxCoeff();
   roll_out(t_s, u_prev_c, w.du, out);
   w.prev_du = w.du;
+  w.prev_t = t_s;
   w.has_prev = true;
   keep_working_set(t_s);
   return out;
@@ -372,10 +381,20 @@ std::span<const ActiveConstraint> LandingMpc::shifted_working_set(double t_s) {
 void LandingMpc::fallback(double t_s, const Eigen::Vector4d& u_prev, MpcResult& out) {
   Workspace& w = *ws_;
   out.status = MpcStatus::kFallback;
-  // The previous plan shifted by one stage (last du = 0), or hold u_prev.
+  // The previous plan moved by the s whole stages that have passed since it (as the warm
+  // start is): u'_k = u_(k+s), so du'_0 = du_1 + .. + du_s and du'_k = du_(k+s), zero past
+  // its horizon (u_prev is the previous plan's u_0). Without one, hold u_prev.
   if (w.has_prev) {
-    w.du.head<kNdu - kNu>() = w.prev_du.tail<kNdu - kNu>();
-    w.du.tail<kNu>().setZero();
+    const double stages = std::clamp((t_s - w.prev_t) / kStepS, 0.0, static_cast<double>(kN));
+    const int s = std::isfinite(stages) ? static_cast<int>(std::lround(stages)) : kN;
+    Eigen::Vector4d du0 = Eigen::Vector4d::Zero();
+    for (int m = 1; m <= s && m < kN; ++m) du0 += w.prev_du.segment<kNu>(m * kNu);
+    for (int k = 1; k < kN; ++k) {
+      w.du.segment<kNu>(k * kNu) = k + s < kN
+                                       ? Eigen::Vector4d(w.prev_du.segment<kNu>((k + s) * kNu))
+                                       : Eigen::Vector4d::Zero();
+    }
+    w.du.head<kNu>() = du0;
   } else {
     w.du.setZero();
   }
@@ -389,6 +408,7 @@ void LandingMpc::fallback(double t_s, const Eigen::Vector4d& u_prev, MpcResult& 
     u = u_next;
   }
   w.prev_du = w.du;
+  w.prev_t = t_s;
   w.has_prev = true;
   out.max_slack = 0.0;
   roll_out(t_s, u_prev, w.du, out);

@@ -32,6 +32,8 @@ void MpcParams::validate() const {
   require(positive(slack_weight_linear), "slack_weight_linear must be > 0");
   require(positive(slack_weight_quadratic), "slack_weight_quadratic must be > 0");
   require(max_iterations > 0, "max_iterations must be > 0");
+  require(realtime_iterations > 0, "realtime_iterations must be > 0");
+  require(max_capped_in_row >= 0, "max_capped_in_row must be >= 0");
 }
 
 }  // namespace deckland::mpc

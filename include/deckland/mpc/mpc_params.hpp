@@ -43,13 +43,24 @@ struct MpcParams {
   /// seen in practice, so the slack stays 0 whenever the bounds can be met.
   double slack_weight_linear = 1.0e5;
   double slack_weight_quadratic = 1.0e3;
-  /// QP iteration cap per solve. Warm-started landing cycles take a handful; cold starts
-  /// far from the reference with many active bounds take up to ~600 (the first plan, about
-  /// 4.4 ms on the 2-core EPYC of README "Real-time"). At the cap the plan falls back to the
-  /// previous one and the next solve goes on from the capped working set (landing_mpc.cpp).
-  /// Not a real-time bound yet: capped at 80 (2026-12-22), campaign-drift-moderate seed 2026
-  /// had a run whose Approach plans hit the cap cycle after cycle, flew the fallback plans
-  /// for 28 s and ended in the water; 1000 lets every solve finish.
+  /// QP iteration caps per solve (issue 15 item 4). Warm-started landing cycles take a
+  /// handful; a cold start far from the reference with many active bounds (each flight's
+  /// first plan) takes ~500, and the first solves after a phase change up to ~200, at ~7 us
+  /// an iteration on the 2-core EPYC of README "Real-time".
+  ///
+  /// realtime_iterations bounds a solve's time: at that cap the plan falls back (the
+  /// previous plan moved by the stages that passed, or hover without one) and the next solve
+  /// goes on from the capped working set (landing_mpc.cpp), so a cold start spreads over a
+  /// few cycles. The fallback is flown for at most max_capped_in_row planning periods in a
+  /// row: the solve after that many capped ones runs to max_iterations. (A cap alone, 80
+  /// with no such bound, was measured on 2026-12-22: at campaign-drift-moderate seed 2026 one
+  /// run's Approach solves hit it cycle after cycle, flew the fallback for 28 s and ended in
+  /// the water.) 200 iterations are ~1.4 ms, inside the 2 ms of the issue's budget; 2 in a row
+  /// is 0.2 s of fallback in NAVIGATION (10 Hz) and 0.04 s in FOLLOW and LANDING (50 Hz),
+  /// well inside the 2 s the previous plan covers. Both chosen on campaign seed 77 (README).
+  int realtime_iterations = 200;
+  int max_capped_in_row = 2;
+  /// The hard cap: a solve that reaches it is a failed one (fallback).
   int max_iterations = 1000;
 
   /// @throws std::invalid_argument naming the first invalid field.

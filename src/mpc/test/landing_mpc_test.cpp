@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <limits>
 #include <random>
+#include <vector>
 
 #include "deckland/math/discretize.hpp"
 #include "deckland/math/rotation.hpp"
@@ -30,6 +31,12 @@ double uniform(std::mt19937& rng, double lo, double hi) {
 TEST(LandingMpc, ConstructorRejectsInvalidParameters) {
   MpcParams p;
   p.r_du = 0.0;
+  EXPECT_THROW(LandingMpc(p, uav::UavParams{}), std::invalid_argument);
+  p = MpcParams{};
+  p.realtime_iterations = 0;
+  EXPECT_THROW(LandingMpc(p, uav::UavParams{}), std::invalid_argument);
+  p = MpcParams{};
+  p.max_capped_in_row = -1;
   EXPECT_THROW(LandingMpc(p, uav::UavParams{}), std::invalid_argument);
   uav::UavParams u;
   u.mass_kg = 0.0;
@@ -73,6 +80,7 @@ TEST(LandingMpc, TrajectoriesSatisfyTheBoundsOnRandomProblems) {
   // iterations each.
   MpcParams params;
   params.max_iterations = 5000;
+  params.realtime_iterations = params.max_iterations;
   LandingMpc mpc(params, uav::UavParams{});
   const StateBounds& b = params.bounds;
   const double tol = 1e-6;
@@ -159,7 +167,7 @@ TEST(LandingMpc, SolverTroubleGivesStatusAndFallback) {
   }
   {
     // A good solve, then a QP with an overflowing Hessian: the previous plan, shifted.
-    LandingMpc mpc(MpcParams{}, uav::UavParams{});
+    LandingMpc mpc(test::uncapped_params(), uav::UavParams{});
     const Eigen::Vector4d u_prev = Eigen::Vector4d::Constant(mpc.u_hover());
     const MpcResult good = mpc.solve(0.0, x0, u_prev, far, WeightSet::flare_table4(), 1.0, true);
     ASSERT_EQ(good.status, MpcStatus::kSolved);
@@ -181,7 +189,7 @@ TEST(LandingMpc, SolverTroubleGivesStatusAndFallback) {
   }
   {
     // NaN inputs: explicit status, no trajectory, no throw.
-    LandingMpc mpc(MpcParams{}, uav::UavParams{});
+    LandingMpc mpc(test::uncapped_params(), uav::UavParams{});
     const Eigen::Vector4d u_prev = Eigen::Vector4d::Constant(mpc.u_hover());
     const double nan = std::numeric_limits<double>::quiet_NaN();
     math::Vector12 bad = x0;
@@ -209,8 +217,8 @@ math::Vector12 rotate_state(const math::Vector12& x, double yaw) {
 }
 
 TEST(LandingMpc, YawFrameIsConsistent) {
-  LandingMpc a(MpcParams{}, uav::UavParams{});
-  LandingMpc b(MpcParams{}, uav::UavParams{});
+  LandingMpc a(test::uncapped_params(), uav::UavParams{});
+  LandingMpc b(test::uncapped_params(), uav::UavParams{});
   math::Vector12 x0;
   x0 << 1.0, 2.0, 6.0, 0.05, -0.04, 0.0, 0.8, -0.5, -0.3, 0.1, 0.05, -0.1;
   Refs refs;
@@ -248,7 +256,7 @@ TEST(LandingMpc, YawFrameIsConsistent) {
 }
 
 TEST(LandingMpc, YawReferenceAcrossPiIsReachedTheShortWay) {
-  LandingMpc mpc(MpcParams{}, uav::UavParams{});
+  LandingMpc mpc(test::uncapped_params(), uav::UavParams{});
   math::Vector12 x0 = math::Vector12::Zero();
   x0(idx::kZ) = 5.0;
   x0(idx::kYaw) = 3.0;
@@ -264,7 +272,7 @@ TEST(LandingMpc, YawReferenceAcrossPiIsReachedTheShortWay) {
 
 TEST(LandingMpc, ClosedLoopOnItsOwnModelConvergesAndWarmStartHelps) {
   auto run = [](bool warm, int& iterations) {
-    LandingMpc mpc(MpcParams{}, uav::UavParams{});
+    LandingMpc mpc(test::uncapped_params(), uav::UavParams{});
     const auto& m = mpc.model();
     math::Vector12 x = math::Vector12::Zero();
     x(idx::kZ) = 5.0;
@@ -311,7 +319,7 @@ TEST(LandingMpc, WarmStartMovesByTheStagesThatPassed) {
   // FOLLOW rate: no stage has passed). Unshifted, the kept set is this problem's own
   // optimal set; shifted by a stage every call, as before, the re-solve started 0.8 stage
   // off.
-  LandingMpc mpc(MpcParams{}, uav::UavParams{});
+  LandingMpc mpc(test::uncapped_params(), uav::UavParams{});
   math::Vector12 x = math::Vector12::Zero();
   x(idx::kZ) = 5.0;
   math::Vector12 r = math::Vector12::Zero();
@@ -330,6 +338,84 @@ TEST(LandingMpc, WarmStartMovesByTheStagesThatPassed) {
   EXPECT_NEAR(same_stage.objective, cold.objective, 1e-6 * std::abs(cold.objective));
 }
 
+TEST(LandingMpc, ACappedColdStartGoesOnAndFallsBackAtMostTheAllowedCyclesInARow) {
+  // The real-time cap (MpcParams::realtime_iterations): a cold start that needs more stops
+  // at the cap with the fallback plan, the next solve goes on from where it stopped, and
+  // after max_capped_in_row capped solves one runs to max_iterations, so the fallback is
+  // flown for a bounded number of cycles however hard the problem is.
+  math::Vector12 x = math::Vector12::Zero();
+  x(idx::kZ) = 5.0;
+  math::Vector12 r = math::Vector12::Zero();
+  r.head<3>() << 30.0, -20.0, 12.0;
+  const Refs refs = constant_reference(r);
+  const WeightSet w = WeightSet::descent_table4();
+  MpcParams uncapped;
+  uncapped.realtime_iterations = uncapped.max_iterations;
+  LandingMpc reference(uncapped, uav::UavParams{});
+  const Eigen::Vector4d u = Eigen::Vector4d::Constant(reference.u_hover());
+  const MpcResult full = reference.solve(0.0, x, u, refs, w, 4.0, true);
+  ASSERT_EQ(full.status, MpcStatus::kSolved);
+  ASSERT_GT(full.iterations, 30);
+
+  MpcParams p;
+  p.realtime_iterations = full.iterations / 4;
+  p.max_capped_in_row = 2;
+  LandingMpc mpc(p, uav::UavParams{});
+  std::vector<MpcResult> runs;
+  for (int i = 0; i < 3; ++i) runs.push_back(mpc.solve(0.1 * i, x, u, refs, w, 4.0, true));
+  std::printf("iterations: uncapped %d; capped at %d: %d, %d, then %d\n", full.iterations,
+              p.realtime_iterations, runs[0].iterations, runs[1].iterations, runs[2].iterations);
+  EXPECT_EQ(runs[0].status, MpcStatus::kFallback);
+  EXPECT_EQ(runs[1].status, MpcStatus::kFallback);
+  EXPECT_LE(runs[0].iterations, p.realtime_iterations);
+  EXPECT_LE(runs[1].iterations, p.realtime_iterations);
+  ASSERT_EQ(runs[2].status, MpcStatus::kSolved);  // the third may not stop at the cap
+  // A cold start without a previous plan falls back to hover: u stays u_prev.
+  for (const Eigen::Vector4d& du : runs[0].du) EXPECT_LT(du.cwiseAbs().maxCoeff(), 1e-12);
+  // The capped solves made progress: the third needs fewer than a cold start would.
+  EXPECT_LT(runs[2].iterations, full.iterations);
+}
+
+TEST(LandingMpc, TheFallbackMovesThePreviousPlanByTheStagesThatPassed) {
+  // A solved plan, then fallbacks 0.02 s later (no stage passed: the same inputs) and 0.3 s
+  // later (three stages: u'_k = u_(k+3)).
+  math::Vector12 x = math::Vector12::Zero();
+  x(idx::kZ) = 5.0;
+  math::Vector12 r = math::Vector12::Zero();
+  r.head<3>() << 3.0, -2.0, 6.0;
+  const Refs refs = constant_reference(r);
+  const WeightSet w = WeightSet::descent_table4();
+  for (const double dt : {0.02, 0.3}) {
+    // Every other solve runs to max_iterations: a cap of one iteration, one capped in a row.
+    MpcParams p;
+    p.realtime_iterations = 1;
+    p.max_capped_in_row = 1;
+    LandingMpc mpc(p, uav::UavParams{});
+    const Eigen::Vector4d u0 = Eigen::Vector4d::Constant(mpc.u_hover());
+    ASSERT_EQ(mpc.solve(-0.1, x, u0, refs, w, 4.0, true).status, MpcStatus::kFallback);
+    const MpcResult solved = mpc.solve(0.0, x, u0, refs, w, 4.0, true);
+    ASSERT_EQ(solved.status, MpcStatus::kSolved);
+    std::array<Eigen::Vector4d, kHorizon> u_plan{};
+    Eigen::Vector4d u = u0;
+    for (int k = 0; k < kHorizon; ++k) {
+      u += solved.du[static_cast<std::size_t>(k)];
+      u_plan[static_cast<std::size_t>(k)] = u;
+    }
+    // A far set point needs more than the one iteration the next solve may take.
+    math::Vector12 r2 = r;
+    r2.head<3>() << -30.0, 25.0, 14.0;
+    const MpcResult fb = mpc.solve(dt, x, u_plan[0], constant_reference(r2), w, 4.0, true);
+    ASSERT_EQ(fb.status, MpcStatus::kFallback);
+    const int s = static_cast<int>(std::lround(dt / kStepS));
+    Eigen::Vector4d uf = u_plan[0];
+    for (int k = 0; k + s < kHorizon; ++k) {
+      uf += fb.du[static_cast<std::size_t>(k)];
+      EXPECT_LT((uf - u_plan[static_cast<std::size_t>(k + s)]).cwiseAbs().maxCoeff(), 1e-12)
+          << "dt " << dt << " stage " << k;
+    }
+  }
+}
+
 TEST(LandingMpc, AKnownDisturbanceIsRejectedWithoutOffset) {
   // The plant is the MPC's own model plus a constant external acceleration d (a wind's drag
   // on the UAV); the MPC told d (set_disturbance, offset-free MPC) holds the set-point,
@@ -337,7 +423,7 @@ TEST(LandingMpc, AKnownDisturbanceIsRejectedWithoutOffset) {
   // a_w is zero (the rotors' share, a_w - d, cancels d; the host's SE(3) subtracts d).
   const Eigen::Vector3d d_w(1.5, -0.8, 0.3);
   auto run = [&](bool told, Eigen::Vector3d& a_rotor) {
-    LandingMpc mpc(MpcParams{}, uav::UavParams{});
+    LandingMpc mpc(test::uncapped_params(), uav::UavParams{});
     const auto& m = mpc.model();
     Eigen::Matrix<double, math::kNx, 3> Ec = Eigen::Matrix<double, math::kNx, 3>::Zero();
     Ec.block<3, 3>(idx::kVx, 0).setIdentity();

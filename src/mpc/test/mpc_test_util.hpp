@@ -6,8 +6,17 @@
 #include <array>
 
 #include "deckland/mpc/condensed_model.hpp"
+#include "deckland/mpc/mpc_params.hpp"
 
 namespace deckland::mpc::test {
+
+/// The MPC without its real-time cap (MpcParams::realtime_iterations): every solve runs to
+/// max_iterations, for tests of the optimum rather than of the on-board time bound.
+inline MpcParams uncapped_params() {
+  MpcParams p;
+  p.realtime_iterations = p.max_iterations;
+  return p;
+}
 
 /// Brute-force roll-out of the augmented model: y_1..y_N.
 inline VectorY roll_out_augmented(const AugmentedModel& m, const VectorZ& z0, const VectorDu& du) {

@@ -180,12 +180,14 @@ TEST_F(PlannerTest, RatesAreTenHertzInNavigationAndFiftyInFollow) {
   for (int i = 0; i < 100; ++i) {  // 1 s at 100 Hz
     uav.t_s = 0.01 * i;
     const auto& out = gen_.update(uav, State::kApproach, wavy_deck(uav.t_s));
-    nav_plans += out.status == PlanStatus::kPlanned ? 1 : 0;
+    // A planning cycle: solved, or stopped at the real-time cap with the fallback plan.
+    nav_plans += out.status == PlanStatus::kPlanned || out.status == PlanStatus::kFallback ? 1 : 0;
   }
   for (int i = 100; i < 200; ++i) {
     uav.t_s = 0.01 * i;
     const auto& out = gen_.update(uav, State::kTracking, wavy_deck(uav.t_s));
-    follow_plans += out.status == PlanStatus::kPlanned ? 1 : 0;
+    follow_plans +=
+        out.status == PlanStatus::kPlanned || out.status == PlanStatus::kFallback ? 1 : 0;
   }
   EXPECT_NEAR(nav_plans, 10, 1);
   EXPECT_NEAR(follow_plans, 50, 1);
