@@ -29,6 +29,32 @@ bool finite(const math::EulerState& s) {
   return s.to_vector().allFinite();
 }
 
+/// A speed that starts at v0 and moves toward v_max at no more than accel, at time t [m/s].
+double ramp_speed(double v0, double v_max, double accel, double t) {
+  const double v = std::clamp(v0, -v_max, v_max);
+  return v < v_max ? std::min(v_max, v + accel * t) : v_max;
+}
+
+/// The distance that speed covers in [0, t] [m].
+double ramp_distance(double v0, double v_max, double accel, double t) {
+  const double v = std::clamp(v0, -v_max, v_max);
+  const double t_ramp = std::max(0.0, (v_max - v) / accel);
+  if (t <= t_ramp) return v * t + 0.5 * accel * t * t;
+  return v * t_ramp + 0.5 * accel * t_ramp * t_ramp + v_max * (t - t_ramp);
+}
+
+/// A heading from yaw0 toward target at no more than rate, at time t [rad].
+double yaw_toward(double yaw0, double target, double rate, double t) {
+  const double err = math::wrap_angle(target - yaw0);
+  return yaw0 + std::clamp(err, -rate * t, rate * t);
+}
+
+/// That heading's rate at time t: +-rate while it turns, target_rate once there [rad/s].
+double yaw_rate_toward(double yaw0, double target, double rate, double t, double target_rate) {
+  const double err = math::wrap_angle(target - yaw0);
+  return std::abs(err) > rate * t ? std::copysign(rate, err) : target_rate;
+}
+
 bool is_navigation(State s) {
   return s == State::kGetAltitude || s == State::kApproach || s == State::kClimb;
 }
@@ -61,6 +87,8 @@ void PlannerParams::validate() const {
   positive(follow_rate_hz, "follow_rate_hz");
   positive(approach_speed_mps, "approach_speed_mps");
   positive(climb_speed_mps, "climb_speed_mps");
+  positive(reference_accel_mps2, "reference_accel_mps2");
+  positive(reference_yaw_rate_radps, "reference_yaw_rate_radps");
   positive(pad_half_length_m, "pad_half_length_m");
   positive(pad_half_width_m, "pad_half_width_m");
   if (!(flare_floor_m >= 0.0) || !(landing_gear_height_m >= 0.0) || !(over_pad_margin_m >= 0.0)) {
@@ -154,8 +182,10 @@ bool TrajectoryGenerator::build_reference(const UavPlanState& uav, State state,
   ApproachGuide guide;
   if (deck.valid && landing) {
     const math::EulerState pad_now = deck.at(uav.t_s);
-    guide = approach_guide(height_above_plane(x.p_w, pad_now) - g, x.v_w.z() - pad_now.v_w.z(),
-                           state != State::kDescent, profile_, -params_.flare_floor_m);
+    guide = approach_guide(
+        height_above_plane(x.p_w, pad_now) - g, x.v_w.z() - pad_now.v_w.z(),
+        state != State::kDescent, profile_, -params_.flare_floor_m,
+        state == State::kDescent ? descent_hold_m_ : -std::numeric_limits<double>::infinity());
   }
   for (int i = 0; i < mpc::kHorizon; ++i) {
     const double tk = (i + 1) * mpc::kStepS;
@@ -171,17 +201,27 @@ bool TrajectoryGenerator::build_reference(const UavPlanState& uav, State state,
                                     ? std::max(profile_.approach_altitude_m, x.p_w.z())
                                     : profile_.approach_altitude_m;
         const double dz = target_z - x.p_w.z();
-        const double step = std::min(std::abs(dz), params_.climb_speed_mps * tk);
+        // The climb starts at the UAV's own vertical speed and changes at most at
+        // reference_accel_mps2 (a step to the climb speed saturated the rotors over the first
+        // stages: each flight's first plan took ~500 QP iterations).
+        const double v0 = std::copysign(1.0, dz) * x.v_w.z();
+        const double run =
+            ramp_distance(v0, params_.climb_speed_mps, params_.reference_accel_mps2, tk);
+        const double step = std::min(std::abs(dz), run);
         r.segment<2>(idx::kX) = x.p_w.head<2>();
         r(idx::kZ) = x.p_w.z() + std::copysign(step, dz);
-        r(idx::kVz) = std::abs(dz) > params_.climb_speed_mps * tk
-                          ? std::copysign(params_.climb_speed_mps, dz)
-                          : 0.0;
+        r(idx::kVz) =
+            std::abs(dz) > run
+                ? std::copysign(
+                      ramp_speed(v0, params_.climb_speed_mps, params_.reference_accel_mps2, tk), dz)
+                : 0.0;
         double yaw = x.euler.z();
         if (have_deck && (pad.p_w - x.p_w).head<2>().norm() > 2.0) {
           yaw = std::atan2(pad.p_w.y() - x.p_w.y(), pad.p_w.x() - x.p_w.x());
         }
-        r(idx::kYaw) = yaw;
+        r(idx::kYaw) = yaw_toward(x.euler.z(), yaw, params_.reference_yaw_rate_radps, tk);
+        r(idx::kYawRate) =
+            yaw_rate_toward(x.euler.z(), yaw, params_.reference_yaw_rate_radps, tk, 0.0);
         break;
       }
       case State::kApproach: {
@@ -190,15 +230,24 @@ bool TrajectoryGenerator::build_reference(const UavPlanState& uav, State state,
         }
         const Eigen::Vector2d to_usv = (pad.p_w - x.p_w).head<2>();
         const double dist = to_usv.norm();
-        const double reach = params_.approach_speed_mps * tk;
+        // The carrot moves from the UAV's own speed toward the USV, changing at most at
+        // reference_accel_mps2 up to the approach speed.
         const Eigen::Vector2d dir =
             dist > 1e-6 ? Eigen::Vector2d(to_usv / dist) : Eigen::Vector2d::Zero();
+        const double v0 = x.v_w.head<2>().dot(dir);
+        const double reach =
+            ramp_distance(v0, params_.approach_speed_mps, params_.reference_accel_mps2, tk);
+        const double speed =
+            ramp_speed(v0, params_.approach_speed_mps, params_.reference_accel_mps2, tk);
         r.segment<2>(idx::kX) = dist > reach ? Eigen::Vector2d(x.p_w.head<2>() + reach * dir)
                                              : Eigen::Vector2d(pad.p_w.head<2>());
-        r.segment<2>(idx::kVx) = dist > reach ? Eigen::Vector2d(params_.approach_speed_mps * dir)
-                                              : Eigen::Vector2d(pad.v_w.head<2>());
+        r.segment<2>(idx::kVx) =
+            dist > reach ? Eigen::Vector2d(speed * dir) : Eigen::Vector2d(pad.v_w.head<2>());
         r(idx::kZ) = profile_.approach_altitude_m;
-        r(idx::kYaw) = dist > 2.0 ? std::atan2(to_usv.y(), to_usv.x()) : pad.euler.z();
+        const double heading = dist > 2.0 ? std::atan2(to_usv.y(), to_usv.x()) : pad.euler.z();
+        r(idx::kYaw) = yaw_toward(x.euler.z(), heading, params_.reference_yaw_rate_radps, tk);
+        r(idx::kYawRate) =
+            yaw_rate_toward(x.euler.z(), heading, params_.reference_yaw_rate_radps, tk, 0.0);
         break;
       }
       case State::kTracking:
@@ -210,8 +259,11 @@ bool TrajectoryGenerator::build_reference(const UavPlanState& uav, State state,
         r.segment<3>(idx::kVx) = pad.v_w;
         r(idx::kVz) = 0.0;  // hold h_t above the mean deck, not its heave
         r(idx::kZ) = deck.at(uav.t_s).p_w.z() + profile_.tracking_altitude_m;
-        r(idx::kYaw) = pad.euler.z();
-        r(idx::kYawRate) = pad.euler_rate.z();
+        // The pad's heading, turned to at no more than the reference yaw rate (after the
+        // Approach the UAV faces the boat, not along its deck: up to half a turn).
+        r(idx::kYaw) = yaw_toward(x.euler.z(), pad.euler.z(), params_.reference_yaw_rate_radps, tk);
+        r(idx::kYawRate) = yaw_rate_toward(
+            x.euler.z(), pad.euler.z(), params_.reference_yaw_rate_radps, tk, pad.euler_rate.z());
         break;
       }
       case State::kDescent:

@@ -32,6 +32,7 @@
 /// Rates (§5.3): 10 Hz in NAVIGATION, 50 Hz in FOLLOW and LANDING.
 
 #include <array>
+#include <limits>
 #include <string_view>
 
 #include "deckland/mission/landing_profile.hpp"
@@ -65,6 +66,17 @@ struct PlannerParams {
   double approach_speed_mps = 6.0;
   /// Vertical speed of the Get-altitude and Climb references [m/s] (half of Table 4's 4 m/s).
   double climb_speed_mps = 2.0;
+  /// The NAVIGATION references' acceleration [m/s^2]: the climb and the approach start at
+  /// the UAV's own speed and reach climb_speed_mps / approach_speed_mps at this rate (issue
+  /// 15 item 4: a step to either speed saturated the rotors over the first stages, and each
+  /// flight's first plan, a cold start, took ~500 QP iterations, ~4 ms). 2 m/s^2 as the
+  /// approach guide's (mission::LandingProfile::guide_accel_mps2).
+  double reference_accel_mps2 = 2.0;
+  /// The NAVIGATION and FOLLOW headings turn from the UAV's toward their targets at no
+  /// more than this [rad/s]: a step of up to half a turn (a random start heading, the
+  /// Approach's heading against the deck's in FOLLOW) saturated the yaw moment over the
+  /// horizon. 1 rad/s is half Table 4's 2 rad/s Euler-rate bound.
+  double reference_yaw_rate_radps = 1.0;
   /// How far below the deck surface the flare height reference may go [m]: the feet
   /// must be pressed onto a deck that may be rising or falling until touchdown is
   /// detected. Design choice: 0.3 m keeps the press short of a slam.
@@ -155,6 +167,9 @@ class TrajectoryGenerator {
   /// The external acceleration on the UAV for the next plans [m/s^2] (offset-free MPC,
   /// mpc::LandingMpc::set_disturbance).
   void set_disturbance(const Eigen::Vector3d& accel_w) { mpc_.set_disturbance(accel_w); }
+  /// Touchdown timing (touchdown_timing.hpp): hold the Descent's guide at this feet height
+  /// above the deck [m] until it is cleared (-infinity, the default: no hold).
+  void set_descent_hold(double feet_height_m) { descent_hold_m_ = feet_height_m; }
   const PlanOutput& last() const { return out_; }
 
  private:
@@ -168,6 +183,7 @@ class TrajectoryGenerator {
   mission::State last_state_ = mission::State::kIdle;
   Eigen::Vector4d u_prev_;
   bool have_u_prev_ = false;
+  double descent_hold_m_ = -std::numeric_limits<double>::infinity();
 };
 
 }  // namespace deckland::planner
