@@ -116,6 +116,10 @@ CampaignSpec load_campaign(const std::string& path, const std::optional<int>& ru
     }
     group.runs = default_runs;
     g.integer("runs", group.runs, 0, 1000000);
+    // Paired groups (an ablation): this group's runs take the seeds of group seed_group's,
+    // the same landings with the group's own overrides.
+    group.seed_group = static_cast<int>(gi);
+    g.integer("seed_group", group.seed_group, 0, static_cast<int>(groups.size()) - 1);
     if (runs) group.runs = *runs;
     YamlMap set = g.map("set");
     if (set.node().IsMap()) {
@@ -165,7 +169,7 @@ CampaignSpec load_campaign(const std::string& path, const std::optional<int>& ru
 RunRecord run_campaign_run(const CampaignSpec& spec, int group_index, int run_index,
                            onboard::CycleTimings* timings) {
   const CampaignGroup& g = spec.groups.at(static_cast<std::size_t>(group_index));
-  const std::uint64_t seed = derive_seed(spec.seed, group_index, run_index);
+  const std::uint64_t seed = derive_seed(spec.seed, g.seed_group, run_index);
   const LoadedScenario loaded = load_scenario(g.source, seed);
   const sim::RunResult result = sim::run_landing(loaded.scenario, seed, nullptr);
   if (timings != nullptr) timings->merge(result.timings);
@@ -274,7 +278,11 @@ std::string format_timing_line(const nlohmann::json& timing) {
     s += fmt::format("{}{} {}", sep, phase, pair(timing["planner_solve_us"][phase]));
     sep = ", ";
   }
-  return s + fmt::format("; on-board cycle {}\n", pair(timing["onboard_cycle_us"]));
+  s += fmt::format("; on-board cycle {}", pair(timing["onboard_cycle_us"]));
+  if (timing.contains("onboard_cycle_cpu_us")) {
+    s += fmt::format(" (thread CPU {})", pair(timing["onboard_cycle_cpu_us"]));
+  }
+  return s + "\n";
 }
 }  // namespace
 

@@ -13,8 +13,10 @@
 ///       scenario: drift-moderate.yaml     # relative to the campaign file
 ///       set: {method: mpc-faa}            # overrides, dotted keys, before the ranges
 ///       randomize: {uav.start.distance_m: [40, 60]}  # added to the scenario's ranges
+///       seed_group: 0                     # optional: take group 0's seeds (paired runs)
 ///
-/// Run i of group g: seed derive_seed(campaign seed, g, i); its randomisation is drawn
+/// Run i of group g: seed derive_seed(campaign seed, s, i), s = g unless the group's
+/// seed_group names another (an ablation then flies the same landings); its randomisation is drawn
 /// from that seed only (scenario_loader.hpp), and the world derives every random stream
 /// from it, so a run's result does not depend on --jobs or --shard.
 
@@ -35,6 +37,9 @@ struct CampaignGroup {
   std::string name;
   ScenarioSource source;  ///< the scenario file with the group's overrides and ranges
   int runs = 0;
+  /// The group whose seeds this group's runs take (its own index unless the file's
+  /// `seed_group` pairs it with another: the same landings, e.g. for an ablation).
+  int seed_group = 0;
   std::string method;               ///< from the resolved scenario
   nlohmann::json success_criteria;  ///< from the resolved scenario
 };

@@ -164,6 +164,35 @@ TEST(Campaign, SeedAndRunsOptionsOverrideTheFile) {
   EXPECT_EQ(more.total_runs(), 14);
 }
 
+TEST(Campaign, APairedGroupFliesTheSeedsOfTheGroupItNames) {
+  // seed_group: the second group's runs take the first group's seeds (an ablation on the
+  // same landings); without it every group has its own; beyond the groups it is an error.
+  const fs::path dir = test_dir("paired");
+  std::ofstream(dir / "short.yaml") << kShortScenario;
+  std::ofstream(dir / "c.yaml") << "seed: 5\nruns: 2\ngroups:\n"
+                                   "  - {name: a, scenario: short.yaml}\n"
+                                   "  - {name: b, scenario: short.yaml, seed_group: 0}\n"
+                                   "  - {name: c, scenario: short.yaml}\n";
+  const CampaignSpec spec = load_campaign((dir / "c.yaml").string());
+  ASSERT_EQ(spec.groups.size(), 3u);
+  EXPECT_EQ(spec.groups[0].seed_group, 0);
+  EXPECT_EQ(spec.groups[1].seed_group, 0);
+  EXPECT_EQ(spec.groups[2].seed_group, 2);
+  const RunRecord a = run_campaign_run(spec, 0, 1);
+  const RunRecord b = run_campaign_run(spec, 1, 1);
+  const RunRecord c = run_campaign_run(spec, 2, 1);
+  EXPECT_EQ(a.seed, b.seed);
+  EXPECT_NE(a.seed, c.seed);
+  // The same scenario and seed: the same landing.
+  for (std::size_t k = 0; k < a.metrics.size(); ++k) {
+    EXPECT_TRUE(a.metrics[k] == b.metrics[k] ||
+                (std::isnan(a.metrics[k]) && std::isnan(b.metrics[k])))
+        << kMetricNames[k];
+  }
+  std::ofstream(dir / "d.yaml") << "groups:\n  - {name: a, scenario: short.yaml, seed_group: 1}\n";
+  EXPECT_THROW(load_campaign((dir / "d.yaml").string()), ConfigError);
+}
+
 TEST(Campaign, FileErrorsNameFileAndLine) {
   const fs::path dir = test_dir("errors");
   std::ofstream(dir / "short.yaml") << kShortScenario;
