@@ -28,6 +28,7 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(spdlog REQUIRED)
+find_package(Threads REQUIRED)  # onboard: the wave identification's worker thread
 find_package(ALGLIB REQUIRED)  # QP oracle in tests and baseline in benchmarks only
 if(DECKLAND_BUILD_TESTS)
   find_package(GTest REQUIRED)

@@ -237,6 +237,9 @@ void visit_estimator(V& v, sim::Scenario& sc) {
   auto m = v.map("estimator");
   m.boolean("use_range_finder", sc.estimator_uses_range_finder);
   m.boolean("identify_frequencies", p.identify_frequencies);
+  m.boolean("identification_on_worker", sc.identification_on_worker);
+  m.number("identification_delay_s", sc.identification.delay_s, 0.0, 60.0);
+  m.boolean("identification_deterministic", sc.identification.deterministic);
   {
     // The oscillators' frequencies before the first identification (three components).
     Eigen::Vector3d prior(p.initial_frequencies.omega_radps[0],
@@ -321,7 +324,7 @@ void visit_mission(V& v, sim::Scenario& sc) {
 
 template <class V>
 void visit_planner(V& v, planner::PlannerParams& p, sim::PlanInit& init,
-                   control::DisturbanceObserverParams& dob) {
+                   control::DisturbanceObserverParams& dob, planner::TouchdownTimingParams& tt) {
   auto m = v.map("planner");
   m.boolean("tilt_consistent_reference", p.tilt_consistent_reference);
   m.number("navigation_rate_hz", p.navigation_rate_hz, 0.1, 1000.0);
@@ -348,6 +351,13 @@ void visit_planner(V& v, planner::PlannerParams& p, sim::PlanInit& init,
   d.number("max_accel_mps2", dob.max_accel_mps2, 0.01, 100.0);
   d.number("max_gap_s", dob.max_gap_s, 0.001, 10.0);
   d.finish();
+  // MPC-FAA's touchdown timing (planner/touchdown_timing.hpp).
+  auto tm = m.map("touchdown_timing");
+  tm.boolean("enabled", tt.enabled);
+  tm.number("max_wait_s", tt.max_wait_s, 0.0, 30.0);
+  tm.number("hold_feet_height_m", tt.hold_feet_height_m, 0.05, 20.0);
+  tm.number("wait_cost_per_s", tt.wait_cost_per_s, 0.0, 1000.0);
+  tm.finish();
   m.finish();
 }
 
@@ -358,6 +368,8 @@ void visit_mpc(V& v, mpc::MpcParams& p) {
   m.number("du_max", p.du_max, 1e-3, 1.0);
   m.number("min_altitude_m", p.min_altitude_m, -100.0, 100.0);
   m.integer("max_iterations", p.max_iterations, 1, 1000000);
+  m.integer("realtime_iterations", p.realtime_iterations, 1, 1000000);
+  m.integer("max_capped_in_row", p.max_capped_in_row, 0, 1000000);
   auto b = m.map("bounds");
   b.degrees("max_tilt_deg", p.bounds.max_tilt_rad, 1.0, 89.0);
   b.number("max_horizontal_speed_mps", p.bounds.max_horizontal_speed_mps, 0.01, 100.0);
@@ -488,7 +500,7 @@ void visit_scenario(V& v, sim::Scenario& s, std::string& description) {
     m.finish();
   }
   visit_mission(v, s);
-  visit_planner(v, s.planner, s.plan_init, s.disturbance_observer);
+  visit_planner(v, s.planner, s.plan_init, s.disturbance_observer, s.touchdown_timing);
   visit_mpc(v, s.mpc);
   visit_mpc_ne(v, s.mpc_ne);
   visit_success(v, s.success);

@@ -131,6 +131,7 @@ nlohmann::json counters_json(const sim::RunCounters& c) {
           {"estimator_forced", c.estimator_forced},
           {"estimator_accepted", c.estimator_accepted},
           {"wave_identifications", c.wave_identifications},
+          {"timing_hold_cycles", c.timing_hold_cycles},
           {"link_sent", c.link_sent},
           {"link_lost", c.link_lost},
           {"apriltag_valid", c.apriltag_valid},
@@ -342,7 +343,8 @@ nlohmann::json run_json(const LoadedScenario& loaded, const SimulationResult& ru
   j["onboard_timing_us"] = timing_stats_json(r.timings);
   j["onboard_timing_us"]["measured"] =
       "steady_clock around every planner solve (by the phase its cycle ended in) and every "
-      "whole on-board cycle (onboard::Pilot::cycle); quantiles are histogram bin edges";
+      "whole on-board cycle (onboard::Pilot::cycle), and the cycle's thread CPU time "
+      "(CLOCK_THREAD_CPUTIME_ID); quantiles are histogram bin edges";
   if (!run.solve_times.seconds.empty()) {
     j["planner_solve_time_s"] = {{"count", run.solve_times.seconds.size()},
                                  {"median", run.solve_times.median_s()},

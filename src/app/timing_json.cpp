@@ -87,7 +87,9 @@ nlohmann::json timing_stats_json(const onboard::CycleTimings& t) {
   for (std::size_t i = 0; i < kTimedPhaseKeys.size(); ++i) {
     phases[std::string(kTimedPhaseKeys[i])] = stats_json(t.planner_solve_us[i]);
   }
-  return {{"planner_solve_us", phases}, {"onboard_cycle_us", stats_json(t.cycle_us)}};
+  return {{"planner_solve_us", phases},
+          {"onboard_cycle_us", stats_json(t.cycle_us)},
+          {"onboard_cycle_cpu_us", stats_json(t.cycle_cpu_us)}};
 }
 
 nlohmann::json timing_histograms_json(const onboard::CycleTimings& t) {
@@ -95,7 +97,9 @@ nlohmann::json timing_histograms_json(const onboard::CycleTimings& t) {
   for (std::size_t i = 0; i < kTimedPhaseKeys.size(); ++i) {
     phases[std::string(kTimedPhaseKeys[i])] = histogram_json(t.planner_solve_us[i]);
   }
-  return {{"planner_solve_us", phases}, {"onboard_cycle_us", histogram_json(t.cycle_us)}};
+  return {{"planner_solve_us", phases},
+          {"onboard_cycle_us", histogram_json(t.cycle_us)},
+          {"onboard_cycle_cpu_us", histogram_json(t.cycle_cpu_us)}};
 }
 
 onboard::CycleTimings timing_from_histograms_json(const nlohmann::json& j,
@@ -110,6 +114,11 @@ onboard::CycleTimings timing_from_histograms_json(const nlohmann::json& j,
   }
   t.cycle_us = histogram_from_json(member(j, "onboard_cycle_us", where, "histograms"), where,
                                    "histograms.onboard_cycle_us");
+  // Shards written before the CPU time was recorded have none: an empty histogram.
+  if (j.contains("onboard_cycle_cpu_us")) {
+    t.cycle_cpu_us =
+        histogram_from_json(j["onboard_cycle_cpu_us"], where, "histograms.onboard_cycle_cpu_us");
+  }
   return t;
 }
 
@@ -128,7 +137,8 @@ nlohmann::json campaign_timing_json(const std::map<std::string, onboard::CycleTi
   j["jobs"] = jobs;
   j["measured"] =
       "std::chrono::steady_clock around every planner solve (by the phase its cycle ended in) "
-      "and every whole on-board cycle (onboard::Pilot::cycle), with `jobs` landings at once; "
+      "and every whole on-board cycle (onboard::Pilot::cycle), and the cycle's thread CPU time "
+      "(CLOCK_THREAD_CPUTIME_ID), with `jobs` landings at once; "
       "quantiles are histogram bin edges, at most 2.5 % above the exact value";
   return j;
 }

@@ -457,11 +457,28 @@ void UsvEstimator::advance_to(double t_now) {
 }
 
 void UsvEstimator::maybe_identify(double t_now) {
-  if (!params_.identify_frequencies || !std::isfinite(last_imu_t_)) return;
-  if (t_now - last_id_time_ < params_.reidentify_period_s) return;
+  if (!params_.identify_inline || !identification_due(t_now)) return;
   const WaveIdResult r = identifier_.identify(last_imu_t_);
   if (!r.valid) return;  // not enough history yet: try again at the next call
   last_id_time_ = t_now;
+  adopt_identification(r);
+}
+
+bool UsvEstimator::identification_due(double t_now) const {
+  return params_.identify_frequencies && std::isfinite(last_imu_t_) &&
+         t_now - last_id_time_ >= params_.reidentify_period_s;
+}
+
+void UsvEstimator::snapshot_identification(double t_now, WaveIdentificationJob& job) {
+  job.prepare(identifier_, last_imu_t_, t_now);
+  last_id_time_ = t_now;
+}
+
+void UsvEstimator::adopt_identification(const WaveIdResult& r) {
+  if (!r.valid) {
+    last_id_time_ = -std::numeric_limits<double>::infinity();
+    return;
+  }
   last_id_ = r;
   ++identifications_;
   encounter_.identified(r, freq_);

@@ -143,8 +143,8 @@ void UsvPredictor::precompute_cog_propagation() {
   }
 }
 
-bool UsvPredictor::predict(const UsvEstimator& est, double t_start, PadPrediction& out) {
-  out.valid = false;
+bool UsvPredictor::start_state(const UsvEstimator& est, double t_start, StateVector& x,
+                               StateMatrix* P) {
   const double lead = t_start - est.time();
   if (!est.initialized() || !std::isfinite(t_start) || lead < -1e-9 || lead > 1.0) return false;
   const UsvModelParams& mp = est.params().model;
@@ -155,13 +155,21 @@ bool UsvPredictor::predict(const UsvEstimator& est, double t_start, PadPredictio
     precompute_cog_propagation();
     have_model_ = true;
   }
-  StateVector x = est.x();
-  StateMatrix P = est.P();
+  x = est.x();
+  if (P != nullptr) *P = est.P();
   if (lead > 1e-9) {
     const DiscreteModel frac = discretize(mp, est.frequencies(), lead);
     frac.propagate_mean(x);
-    frac.propagate_covariance(P);
+    if (P != nullptr) frac.propagate_covariance(*P);
   }
+  return true;
+}
+
+bool UsvPredictor::predict(const UsvEstimator& est, double t_start, PadPrediction& out) {
+  out.valid = false;
+  StateVector x;
+  StateMatrix P;
+  if (!start_state(est, t_start, x, &P)) return false;
   const Eigen::Vector3d& r = est.params().r_b_pad;
   out.t0 = t_start;
   fill(x, cog_block(P), r, out.now, out.now_cov);
@@ -173,6 +181,18 @@ bool UsvPredictor::predict(const UsvEstimator& est, double t_start, PadPredictio
     fill(x, P_cog, r, out.samples[k], out.cov[k]);
   }
   out.valid = true;
+  return true;
+}
+
+bool UsvPredictor::predict_motion(const UsvEstimator& est, double t_start,
+                                  std::span<math::EulerState> out) {
+  StateVector x;
+  if (!start_state(est, t_start, x, nullptr)) return false;
+  const Eigen::Vector3d& r = est.params().r_b_pad;
+  for (math::EulerState& s : out) {
+    step_model_.propagate_mean(x);
+    s = pad_state(x, r);
+  }
   return true;
 }
 

@@ -71,8 +71,10 @@ int timed_phase_index(mission::Phase p) {
   return -1;
 }
 
-void CycleTimings::record(mission::Phase phase, double solve_us, double cycle_duration_us) {
+void CycleTimings::record(mission::Phase phase, double solve_us, double cycle_duration_us,
+                          double cycle_cpu_us_value) {
   cycle_us.add(cycle_duration_us);
+  if (cycle_cpu_us_value >= 0.0) cycle_cpu_us.add(cycle_cpu_us_value);
   const int i = timed_phase_index(phase);
   if (i >= 0 && std::isfinite(solve_us))
     planner_solve_us[static_cast<std::size_t>(i)].add(solve_us);
@@ -83,6 +85,7 @@ void CycleTimings::merge(const CycleTimings& other) {
     planner_solve_us[i].merge(other.planner_solve_us[i]);
   }
   cycle_us.merge(other.cycle_us);
+  cycle_cpu_us.merge(other.cycle_cpu_us);
 }
 
 }  // namespace deckland::onboard

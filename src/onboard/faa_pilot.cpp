@@ -7,16 +7,33 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
+#include <span>
 
 #include "deckland/math/rotation.hpp"
 #include "deckland/mpc/landing_mpc.hpp"
 
 namespace deckland::onboard {
 
+namespace {
+
+estimation::UsvEstimatorParams estimator_params(const FaaPilotParams& p) {
+  estimation::UsvEstimatorParams e = p.estimator;
+  e.identify_inline = !p.identification_on_worker;
+  return e;
+}
+
+}  // namespace
+
 FaaPilot::FaaPilot(const FaaPilotParams& params)
     : Pilot(params.pilot),
-      est_(params.estimator),
+      est_(estimator_params(params)),
       planner_(params.pilot.planner, params.pilot.landing, params.pilot.mpc, params.pilot.uav),
+      worker_(params.identification_on_worker && params.estimator.identify_frequencies
+                  ? std::make_unique<IdentificationWorker>(params.identification,
+                                                           params.estimator.identifier)
+                  : nullptr),
+      timer_(params.touchdown_timing),
       use_range_finder_(params.use_range_finder) {}
 
 AddStatus FaaPilot::counted(estimation::AddResult r) {
@@ -60,6 +77,9 @@ void FaaPilot::on_feed(double t_s) {
     feed_deck_range();
   }
   est_.advance_to(t_s);
+  // Between two cycles: a due result is adopted, a due identification starts (the wait of a
+  // deterministic host is not on-board time: identification_worker.hpp).
+  if (worker_) note_untimed_us(worker_->service(est_, t_s));
 }
 
 void FaaPilot::feed_deck_range() {
@@ -116,6 +136,7 @@ Pilot::PlanStep FaaPilot::on_plan(const planner::UavPlanState& x, mission::State
   const Eigen::Vector3d d =
       params().disturbance.enabled && with_boat ? disturbance_accel_w() : Eigen::Vector3d::Zero();
   planner_.set_disturbance(d);
+  time_touchdown(x.t_s, x.x, state);
   const auto t_solve = std::chrono::steady_clock::now();
   const planner::PlanOutput& plan = planner_.update(ps, state, deck_prediction());
   const double solve_us =
@@ -162,6 +183,49 @@ void FaaPilot::plan_initial_state(double tq, math::EulerState& x) {
   x.euler_rate = r.euler_rate;
 }
 
+void FaaPilot::time_touchdown(double t_s, const math::EulerState& x, mission::State state) {
+  constexpr double kNone = -std::numeric_limits<double>::infinity();
+  if (state != mission::State::kDescent) {
+    timer_.reset();
+    planner_.set_descent_hold(kNone);
+    return;
+  }
+  if (timer_.released()) {
+    planner_.set_descent_hold(kNone);
+    return;
+  }
+  const planner::DeckPrediction& deck = deck_prediction();
+  const planner::TouchdownTimingParams& tp = timer_.params();
+  double t_go = std::numeric_limits<double>::infinity();  // released without a prediction
+  std::size_t n = 0;
+  bool at_hold = true;
+  if (deck.valid) {
+    const math::EulerState pad = deck.at(t_s);
+    const double h = planner_.feet_height_above_deck(x, pad);
+    // Where a hold acts: within the guide's braking distance of it (plus 0.1 m).
+    const double v_down = std::max(0.0, pad.v_w.z() - x.v_w.z());
+    at_hold = h <= tp.hold_feet_height_m +
+                       v_down * v_down / (2.0 * landing_profile().guide_accel_mps2) + 0.1;
+    // Below the hold already (a Descent that began low): the timing has nothing to hold.
+    if (h >= tp.hold_feet_height_m - 0.1) {
+      t_go = planner::approach_guide_time_to_touchdown(h, x.v_w.z() - pad.v_w.z(), false,
+                                                       landing_profile());
+    }
+    if (std::isfinite(t_go)) {
+      const double ahead = t_go + timer_.wait_left_s() + 0.2;
+      n = std::min(timing_motion_.size(), static_cast<std::size_t>(std::ceil(ahead / 0.1)));
+      if (!predictor_.predict_motion(est_, t_s, std::span(timing_motion_.data(), n))) n = 0;
+    }
+  }
+  const planner::TimingDecision d =
+      timer_.update(t_s, t_go,
+                    planner::DeckMotionWindow{
+                        t_s, 0.1, std::span<const math::EulerState>(timing_motion_.data(), n)},
+                    at_hold);
+  if (d.hold) ++timing_hold_cycles_;
+  planner_.set_descent_hold(d.hold ? tp.hold_feet_height_m : kNone);
+}
+
 PlanSummary FaaPilot::plan_summary() const {
   const planner::PlanOutput& plan = planner_.last();
   return PlanSummary{plan.status, plan.mpc.status, plan.mpc.iterations, plan.d_to_deck_m};
@@ -175,6 +239,7 @@ void FaaPilot::add_estimator_counters(PilotCounters& c) const {
     c.estimator_accepted += static_cast<long>(cc.accepted);
   }
   c.wave_identifications = est_.identifications();
+  c.timing_hold_cycles = timing_hold_cycles_;
 }
 
 }  // namespace deckland::onboard

@@ -7,6 +7,7 @@
 #include <array>
 #include <chrono>
 #include <cmath>
+#include <ctime>
 #include <stdexcept>
 #include <string>
 
@@ -172,12 +173,28 @@ bool Pilot::prediction_feasible() const {
   return mission::evaluate_feasibility(samples, mpc::kStepS, params_.feasibility).feasible();
 }
 
+namespace {
+/// The calling thread's CPU time [us] (negative where the clock is missing).
+double thread_cpu_us() {
+  timespec ts{};
+  if (clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts) != 0) return -1.0;
+  return static_cast<double>(ts.tv_sec) * 1e6 + static_cast<double>(ts.tv_nsec) * 1e-3;
+}
+}  // namespace
+
 const CycleOutput& Pilot::cycle(const CycleInput& in) {
   const auto t_start = std::chrono::steady_clock::now();
+  const double cpu_start = thread_cpu_us();
+  untimed_us_ = 0.0;
   run_cycle(in);
   out_.cycle_us =
-      std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t_start).count();
-  timings_.record(out_.phase, out_.solve_us, out_.cycle_us);
+      std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t_start)
+          .count() -
+      untimed_us_;
+  const double cpu_end = thread_cpu_us();
+  out_.cycle_cpu_us = cpu_start >= 0.0 && cpu_end >= 0.0 ? cpu_end - cpu_start : kNaN;
+  timings_.record(out_.phase, out_.solve_us, out_.cycle_us,
+                  std::isfinite(out_.cycle_cpu_us) ? out_.cycle_cpu_us : -1.0);
   return out_;
 }
 

@@ -63,6 +63,9 @@ onboard::FaaPilotParams faa_pilot_params(const Scenario& s) {
   f.pilot = pilot_params(s);
   f.estimator = s.run_estimator_params();
   f.use_range_finder = s.estimator_uses_range_finder;
+  f.identification_on_worker = s.identification_on_worker;
+  f.identification = s.identification;
+  f.touchdown_timing = s.touchdown_timing;
   return f;
 }
 

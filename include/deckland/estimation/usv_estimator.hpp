@@ -65,6 +65,7 @@
 #include "deckland/estimation/usv_model.hpp"
 #include "deckland/estimation/wave_encounter.hpp"
 #include "deckland/estimation/wave_frequency_identifier.hpp"
+#include "deckland/estimation/wave_identification_job.hpp"
 #include "deckland/math/euler_state.hpp"
 #include "deckland/sensing/measurements.hpp"
 
@@ -132,7 +133,12 @@ struct UsvEstimatorParams {
   /// 14: the campaigns' noise-mismatch groups run 0.5 and 1.5). Scenario key
   /// estimator.measurement_noise_scale.
   double measurement_noise_scale = 1.0;
-  bool identify_frequencies = true;          ///< run the online identification
+  bool identify_frequencies = true;  ///< run the online identification
+  /// Run a due identification inside advance_to() (true: the estimator alone, e.g. `deckland
+  /// estimate`), or leave it to the host (false: identification_due(),
+  /// snapshot_identification(), adopt_identification(); the on-board pilot runs it on a
+  /// worker thread, onboard/identification_worker.hpp, issue 15 item 5).
+  bool identify_inline = true;
   double reidentify_period_s = 10.0;         ///< [s]
   double frequency_change_tol_radps = 0.01;  ///< re-discretise only for larger changes
   /// Low-pass time constant of the velocity that sets the encounter frequencies [s]
@@ -204,6 +210,17 @@ class UsvEstimator {
   /// Propagates to the last grid time <= t_now, re-propagating from the earliest newly
   /// added measurement, and re-identifies the wave frequencies when due.
   void advance_to(double t_now);
+
+  /// The identification off the cycle (identify_inline false; wave_identification_job.hpp).
+  /// Due: identification is on, the IMU has sent samples and reidentify_period_s has passed
+  /// since the last snapshot (or an invalid result asked for a retry).
+  bool identification_due(double t_now) const;
+  /// Copies the identifier's samples into `job` and starts the period at t_now.
+  void snapshot_identification(double t_now, WaveIdentificationJob& job);
+  /// Adopts a job's result as advance_to() does inline: the encounter tracker and the
+  /// oscillators take the new frequencies. An invalid result (too little history) makes the
+  /// next identification due at once.
+  void adopt_identification(const WaveIdResult& r);
 
   /// Sets the oscillator frequencies (and re-discretises). Newly active oscillators start
   /// at zero with their stationary variance; deactivated ones are zeroed.

@@ -19,6 +19,7 @@
 #include <Eigen/Core>
 #include <array>
 #include <limits>
+#include <span>
 
 #include "deckland/estimation/usv_estimator.hpp"
 #include "deckland/estimation/usv_model.hpp"
@@ -59,6 +60,10 @@ class UsvPredictor {
   /// out.valid = false) if the estimator is not initialised or t_start is out of range.
   /// Allocation-free except when the wave frequencies or model changed (re-discretises).
   bool predict(const UsvEstimator& est, double t_start, PadPrediction& out);
+  /// The pad's mean motion only (no covariance) at t_start + (k + 1) step, k < out.size(),
+  /// for as far ahead as out reaches (touchdown timing, planner/touchdown_timing.hpp: its
+  /// candidates lie beyond the 2 s horizon). The same model and start as predict().
+  bool predict_motion(const UsvEstimator& est, double t_start, std::span<math::EulerState> out);
 
   /// The CoG rows (each block's first two states) of F^k, block by block.
   struct CogRows {
@@ -68,6 +73,8 @@ class UsvPredictor {
   };
 
  private:
+  /// The posterior moved to t_start (false if out of range); the step model up to date.
+  bool start_state(const UsvEstimator& est, double t_start, StateVector& x, StateMatrix* P);
   /// Recomputes cog_rows_ and cog_noise_ from step_model_.
   void precompute_cog_propagation();
 

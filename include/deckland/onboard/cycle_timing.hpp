@@ -60,10 +60,15 @@ inline constexpr std::array<mission::Phase, 3> kTimedPhases{
 struct CycleTimings {
   std::array<DurationHistogram, kTimedPhases.size()> planner_solve_us{};  ///< kTimedPhases order
   DurationHistogram cycle_us{};
+  /// The same cycles' CPU time in the calling thread (CLOCK_THREAD_CPUTIME_ID): on a shared
+  /// machine a wall-clock maximum can be another process's time slice, which this leaves
+  /// out (a cycle whose wall time far exceeds its CPU time was preempted).
+  DurationHistogram cycle_cpu_us{};
 
-  /// Records one cycle: its duration and, when it planned (solve_us finite), the solve
-  /// under the phase the cycle ended in (kNone: not counted by phase).
-  void record(mission::Phase phase, double solve_us, double cycle_duration_us);
+  /// Records one cycle: its duration (wall and thread CPU) and, when it planned (solve_us
+  /// finite), the solve under the phase the cycle ended in (kNone: not counted by phase).
+  void record(mission::Phase phase, double solve_us, double cycle_duration_us,
+              double cycle_cpu_us_value = -1.0);
   void merge(const CycleTimings& other);
 };
 

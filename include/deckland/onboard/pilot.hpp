@@ -142,6 +142,9 @@ struct CycleOutput {
   /// Wall-clock time of this whole cycle (steady_clock from the call to the return: the
   /// estimator's updates, the prediction, the state machine and the planner) [us].
   double cycle_us = kNaN;
+  /// The same cycle's CPU time in the calling thread (a preempted cycle's wall time is
+  /// longer) [us]; NaN where the clock is missing.
+  double cycle_cpu_us = kNaN;
   bool deck_prediction_valid = false;
   /// The external acceleration on the UAV that `trajectory` assumes [m/s^2] (offset-free
   /// MPC, control/disturbance_observer.hpp): the host's position controller subtracts it
@@ -167,6 +170,8 @@ struct PilotCounters {
   long estimator_forced = 0;
   long estimator_accepted = 0;
   int wave_identifications = 0;
+  /// Touchdown timing (FaaPilot): cycles the Descent's guide was held for a quieter deck.
+  long timing_hold_cycles = 0;
   long apriltag_valid = 0;  ///< valid AprilTag detections the estimator took
   long uvdar_valid = 0;
   long odometry_rejected = 0;  ///< invalid or non-finite UAV odometry
@@ -293,6 +298,9 @@ class Pilot {
   void note_link(double t_arrival) { t_last_link_ = t_arrival; }
   void note_visual(double t_arrival) { t_last_visual_ = t_arrival; }
   PilotCounters& own_counters() { return counters_; }
+  /// Wall-clock time of this cycle that is not the UAV's (a simulator's wait for a worker
+  /// at a simulated deadline): left out of CycleOutput::cycle_us [us].
+  void note_untimed_us(double us) { untimed_us_ += us; }
 
  private:
   /// cycle() without its timing.
@@ -318,6 +326,7 @@ class Pilot {
   mpc::Trajectory last_plan_{};
   PilotCounters counters_{};
   CycleTimings timings_{};
+  double untimed_us_ = 0.0;
   CycleOutput out_{};
   long cycles_ = 0;
   double t_last_cycle_ = kNaN;

@@ -31,8 +31,10 @@
 #include "deckland/mission/mission_params.hpp"
 #include "deckland/mission/touchdown_detector.hpp"
 #include "deckland/mpc/mpc_params.hpp"
+#include "deckland/onboard/identification_worker.hpp"
 #include "deckland/onboard/ne_pilot.hpp"
 #include "deckland/onboard/pilot.hpp"
+#include "deckland/planner/touchdown_timing.hpp"
 #include "deckland/planner/trajectory_generator.hpp"
 #include "deckland/sea/wave_field.hpp"
 #include "deckland/sensing/apriltag.hpp"
@@ -199,6 +201,14 @@ struct Scenario {
   /// design's (the pad's place on the boat and the boat's still-water CoG height are
   /// known from the mechanical design): see paper_estimator_params().
   estimation::UsvEstimatorParams estimator = paper_estimator_params();
+  /// Where MPC-FAA's wave identification runs (onboard/identification_worker.hpp): on a
+  /// worker thread, adopted at a fixed simulated delay (deterministic: the simulator waits
+  /// for the worker there) (`estimator.identification_on_worker`, `identification_delay_s`).
+  /// Off: inline in the estimator's cycle, as before issue 15 item 5.
+  bool identification_on_worker = true;
+  onboard::IdentificationWorkerParams identification{0.5, true, true};
+  /// MPC-FAA's touchdown timing (planner/touchdown_timing.hpp; `planner.touchdown_timing`).
+  planner::TouchdownTimingParams touchdown_timing{};
   /// Boat history over the link before t = 0 [s]: the boat, its sensors, the link and
   /// the estimator run this long before the UAV's mission starts, so the wave-frequency
   /// identifier (60 s window, DESIGN.md §8) has the boat's IMU history when the UAV

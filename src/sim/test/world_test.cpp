@@ -204,6 +204,24 @@ TEST_F(WorldLanding, SameSeedIsBitwiseIdenticalDifferentSeedDiffers) {
   EXPECT_FALSE(same_bits(other.first_contact_time_s, moderate_->first_contact_time_s));
 }
 
+TEST_F(WorldLanding, TheWaveIdentificationOnItsWorkerDoesNotDependOnTheThreads) {
+  // The identification runs on a worker thread and is adopted at a fixed simulated delay
+  // (onboard/identification_worker.hpp): run in the cycle's own thread at that time
+  // instead, the landing is the same to the last bit. Inline in the estimator (before issue
+  // 15 item 5) the frequencies arrive delay_s earlier, so the run differs.
+  ASSERT_GT(moderate_->counters.wave_identifications, 2);
+  Scenario s = moderate_scenario();
+  s.identification.threaded = false;
+  const RunResult unthreaded = run_landing(s, 12);
+  expect_identical(*moderate_, unthreaded);
+  EXPECT_EQ(unthreaded.counters.wave_identifications, moderate_->counters.wave_identifications);
+  Scenario inline_id = moderate_scenario();
+  inline_id.identification_on_worker = false;
+  const RunResult in_cycle = run_landing(inline_id, 12);
+  EXPECT_GT(in_cycle.counters.wave_identifications, 2);
+  EXPECT_FALSE(same_bits(in_cycle.first_contact_time_s, moderate_->first_contact_time_s));
+}
+
 TEST(WorldFailure, BoatOutOfReachHitsTheTimeLimit) {
   Scenario s = moderate_scenario();
   s.uav_start.distance_m = 1500.0;  // 250 s at the 6 m/s approach speed
