@@ -357,6 +357,7 @@ void visit_planner(V& v, planner::PlannerParams& p, sim::PlanInit& init,
   tm.number("max_wait_s", tt.max_wait_s, 0.0, 30.0);
   tm.number("hold_feet_height_m", tt.hold_feet_height_m, 0.05, 20.0);
   tm.number("wait_cost_per_s", tt.wait_cost_per_s, 0.0, 1000.0);
+  tm.number("tilt_weight", tt.tilt_weight, 0.0, 1000.0);
   tm.finish();
   m.finish();
 }

@@ -2,6 +2,8 @@
 /// Touchdown timing (touchdown_timing.hpp).
 #include "deckland/planner/touchdown_timing.hpp"
 
+#include <Eigen/Core>
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -31,6 +33,8 @@ void TouchdownTimingParams::validate() const {
           "a height > 0", hold_feet_height_m);
   require(std::isfinite(wait_cost_per_s) && wait_cost_per_s >= 0.0, "wait_cost_per_s",
           "a cost >= 0", wait_cost_per_s);
+  require(std::isfinite(tilt_weight) && tilt_weight >= 0.0, "tilt_weight", "a weight >= 0",
+          tilt_weight);
 }
 
 double approach_guide_time_to_touchdown(double h0_m, double v0_mps, bool in_flare,
@@ -89,14 +93,21 @@ TimingDecision TouchdownTimer::update(double t_s, double t_go_s, const DeckMotio
   // The deck's tilt rate and heave velocity over the window, and their RMS.
   auto tilt_rate = [&](std::size_t k) { return deck.pad[k].euler_rate.head<2>().norm(); };
   auto heave_rate = [&](std::size_t k) { return deck.pad[k].v_w.z(); };
-  double ss_w = 0.0, ss_v = 0.0;
+  // The tilt about the window's mean (the deck's trim is no motion).
+  Eigen::Vector2d mean_tilt = Eigen::Vector2d::Zero();
+  for (std::size_t k = 0; k < n; ++k) mean_tilt += deck.pad[k].euler.head<2>();
+  mean_tilt /= static_cast<double>(n);
+  auto tilt = [&](std::size_t k) { return (deck.pad[k].euler.head<2>() - mean_tilt).norm(); };
+  double ss_w = 0.0, ss_v = 0.0, ss_a = 0.0;
   for (std::size_t k = 0; k < n; ++k) {
     ss_w += tilt_rate(k) * tilt_rate(k);
     ss_v += heave_rate(k) * heave_rate(k);
+    ss_a += tilt(k) * tilt(k);
   }
   const double rms_w = std::sqrt(ss_w / static_cast<double>(n));
   const double rms_v = std::sqrt(ss_v / static_cast<double>(n));
-  if (!std::isfinite(rms_w) || !std::isfinite(rms_v)) {
+  const double rms_a = std::sqrt(ss_a / static_cast<double>(n));
+  if (!std::isfinite(rms_w) || !std::isfinite(rms_v) || !std::isfinite(rms_a)) {
     released_ = true;
     return d;
   }
@@ -108,9 +119,11 @@ TimingDecision TouchdownTimer::update(double t_s, double t_go_s, const DeckMotio
     const double s = u - static_cast<double>(i);
     const double w = (1 - s) * tilt_rate(i) + s * tilt_rate(j);
     const double v = (1 - s) * heave_rate(i) + s * heave_rate(j);
+    const double a = (1 - s) * tilt(i) + s * tilt(j);
     const double cw = rms_w > 1e-9 ? w / rms_w : 0.0;
     const double cv = rms_v > 1e-9 ? v / rms_v : 0.0;
-    return cw * cw + cv * cv + params_.wait_cost_per_s * delay;
+    const double ca = rms_a > 1e-9 ? a / rms_a : 0.0;
+    return cw * cw + cv * cv + params_.tilt_weight * ca * ca + params_.wait_cost_per_s * delay;
   };
   const double t_now_td = t_s + t_go_s;
   const double t_last_sample = deck.t0_s + static_cast<double>(n) * deck.step_s;

@@ -34,9 +34,11 @@ DeckMotionWindow window(double t0, const std::vector<math::EulerState>& pad) {
   return DeckMotionWindow{t0, 0.1, std::span<const math::EulerState>(pad)};
 }
 
+/// On, with the wait priced at 0.2 per second (the tests' arithmetic; not the default).
 TouchdownTimingParams enabled() {
   TouchdownTimingParams p;
   p.enabled = true;
+  p.wait_cost_per_s = 0.2;
   return p;
 }
 
@@ -109,6 +111,28 @@ TEST(TouchdownTiming, HeaveVelocityCountsAsMuchAsTiltRate) {
   const TimingDecision d = timer.update(0.0, 1.0, window(0.0, pad));
   EXPECT_TRUE(d.hold);
   EXPECT_NEAR(d.t_touchdown_s, 2.8, 0.11);
+}
+
+TEST(TouchdownTiming, WithTheTiltItWaitsForTheLullBetweenTwoWaveGroups) {
+  // Two rolls of 5 s and 4 s beat with a 20 s period; they cancel at t = 10 s. With the
+  // tilt in the cost (tilt_weight) the deck is quietest there, angle and rate alike; on a
+  // single sine the angle and rate terms sum to a constant and only the wait decides.
+  const double w1 = 2.0 * std::numbers::pi / 5.0, w2 = 2.0 * std::numbers::pi / 4.0;
+  std::vector<math::EulerState> pad;
+  const double t0 = 8.0;
+  for (int k = 0; (k + 1) * 0.1 <= 6.0 + 1e-9; ++k) {
+    const double t = t0 + (k + 1) * 0.1;
+    math::EulerState s;
+    s.euler.x() = 0.1 * (std::sin(w1 * t) + std::sin(w2 * t));
+    s.euler_rate.x() = 0.1 * (w1 * std::cos(w1 * t) + w2 * std::cos(w2 * t));
+    pad.push_back(s);
+  }
+  TouchdownTimingParams p = enabled();
+  p.wait_cost_per_s = 0.05;
+  TouchdownTimer timer(p);
+  const TimingDecision d = timer.update(t0, 0.5, window(t0, pad));
+  EXPECT_TRUE(d.hold);
+  EXPECT_NEAR(d.t_touchdown_s, 10.0, 0.6);
 }
 
 TEST(TouchdownTiming, DisabledOrWithoutAPredictionItNeverHolds) {
