@@ -367,8 +367,18 @@ void YamlMap::finish() const {
   if (!node_.IsMap()) {
     return;
   }
+  // A key written twice: yaml-cpp keeps the first and would drop the second unseen.
+  std::vector<std::pair<std::string, int>> seen;
   for (const auto& kv : node_) {
     const std::string key = kv.first.as<std::string>();
+    for (const auto& [k, line] : seen) {
+      if (k == key) {
+        throw ConfigError(fmt::format(
+            "{}: {}: expected each key once, got '{}' again (first at line {})",
+            location(join_path(path_, key), line_of(kv.first)), join_path(path_, key), key, line));
+      }
+    }
+    seen.emplace_back(key, line_of(kv.first));
     if (read_keys_->count(join_path(path_, key)) == 0) {
       throw ConfigError(fmt::format("{}: {}: expected a known key, got an unknown key '{}'",
                                     location(join_path(path_, key), line_of(kv.first)),

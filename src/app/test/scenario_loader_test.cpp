@@ -52,6 +52,22 @@ TEST(ScenarioLoader, UnknownKeyNamesFileLineAndKey) {
             deep + ":3: sensors.gnss.bias_h.tau: expected a known key, got an unknown key 'tau'");
 }
 
+TEST(ScenarioLoader, AKeyWrittenTwiceIsAnErrorNotASilentlyDroppedBlock) {
+  // yaml-cpp keeps the first of two equal keys; the second block would be lost unseen.
+  const std::string p =
+      write_file("twice.yaml",
+                 "planner:\n  follow_rate_hz: 50\nsea: {amplitude_m: 0.5}\nplanner:\n"
+                 "  touchdown_timing: {enabled: true}\n");
+  EXPECT_EQ(error_of([&] { load_scenario_file(p); }),
+            p + ":4: planner: expected each key once, got 'planner' again (first at line 1)");
+  const std::string inner =
+      write_file("twice_inner.yaml", "sea:\n  amplitude_m: 0.5\n  amplitude_m: 0.7\n");
+  EXPECT_EQ(error_of([&] { load_scenario_file(inner); }),
+            inner +
+                ":3: sea.amplitude_m: expected each key once, got 'amplitude_m' again (first "
+                "at line 2)");
+}
+
 TEST(ScenarioLoader, WrongTypeNamesWhatWasExpected) {
   const std::string p = write_file("type.yaml", "usv:\n  mode: drift\n  speed_mps: fast\n");
   EXPECT_EQ(error_of([&] { load_scenario_file(p); }),
