@@ -56,7 +56,8 @@ struct TouchdownTimingParams {
   /// to align with. Measured at campaign seed 77 (touchdown-timing-tuning.yaml): with the
   /// rates alone, roll error std 1.07 -> 1.14 deg on drift-moderate and 3.12 -> 7.30 deg on
   /// (0.8, 5). With it the cost marks a quiet deck (small angle and small rates: the lull
-  /// between two wave groups), what MPC-NE waits for.
+  /// between two wave groups), what MPC-NE waits for; (0.8, 5) still gave 7.0 deg, one landing
+  /// that tipped over dominating (README "Touchdown timing": the timing stays off).
   double tilt_weight = 1.0;
 
   /// @throws std::invalid_argument naming the first invalid field.
