@@ -190,7 +190,8 @@ void FaaPilot::time_touchdown(double t_s, const math::EulerState& x, mission::St
     planner_.set_descent_hold(kNone);
     return;
   }
-  if (timer_.released()) {
+  // Off, or already released: no hold, and no prediction to make for it.
+  if (!timer_.params().enabled || timer_.released()) {
     planner_.set_descent_hold(kNone);
     return;
   }

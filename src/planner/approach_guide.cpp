@@ -2,8 +2,25 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace deckland::planner {
+
+namespace {
+
+/// The guide's speed toward the deck at feet height h: v_la above the flare height, v_fa
+/// below it and in the Flare [m/s].
+double approach_speed(double h, bool in_flare, const mission::LandingProfile& p) {
+  return !in_flare && h > p.flare_height_m ? p.landing_approach_velocity_mps
+                                           : p.flare_approach_velocity_mps;
+}
+
+/// The rate after one step: toward -v_app, changing by at most dv_max [m/s].
+double next_rate(double v, double v_app, double dv_max) {
+  return v + std::clamp(-v_app - v, -dv_max, dv_max);
+}
+
+}  // namespace
 
 ApproachGuide approach_guide(double h0_m, double v0_mps, bool in_flare,
                              const mission::LandingProfile& p, double floor_m, double hold_m) {
@@ -12,8 +29,7 @@ ApproachGuide approach_guide(double h0_m, double v0_mps, bool in_flare,
   const double dv_max = p.guide_accel_mps2 * dt;
   double h = h0_m, v = std::isfinite(v0_mps) ? v0_mps : 0.0;
   for (int k = 0; k < mpc::kHorizon; ++k) {
-    double v_app = !in_flare && h > p.flare_height_m ? p.landing_approach_velocity_mps
-                                                     : p.flare_approach_velocity_mps;
+    double v_app = approach_speed(h, in_flare, p);
     const double stop = std::min(hold_m, h);  // where a hold stops it
     const bool holding = std::isfinite(hold_m);
     if (holding) {
@@ -27,7 +43,7 @@ ApproachGuide approach_guide(double h0_m, double v0_mps, bool in_flare,
       v_app = std::min(v_app, s_max);
     }
     const double v_prev = v;
-    v += std::clamp(-v_app - v, -dv_max, dv_max);
+    v = next_rate(v, v_app, dv_max);
     h = std::max(h + 0.5 * (v_prev + v) * dt, floor_m);
     const bool at_hold = holding && h <= stop;
     if (at_hold) {
@@ -38,6 +54,24 @@ ApproachGuide approach_guide(double h0_m, double v0_mps, bool in_flare,
     g.rate_mps[static_cast<std::size_t>(k)] = h > floor_m && !at_hold ? v : 0.0;
   }
   return g;
+}
+
+double approach_guide_time_to_touchdown(double h0_m, double v0_mps, bool in_flare,
+                                        const mission::LandingProfile& p) {
+  // approach_guide()'s rule, without a hold or floor, on a 0.01 s grid.
+  constexpr double dt = 0.01, limit_s = 60.0;
+  if (!std::isfinite(h0_m)) return std::numeric_limits<double>::infinity();
+  if (h0_m <= 0.0) return 0.0;
+  const double dv_max = p.guide_accel_mps2 * dt;
+  double h = h0_m, v = std::isfinite(v0_mps) ? v0_mps : 0.0;
+  for (double t = dt; t <= limit_s; t += dt) {
+    const double v_prev = v;
+    v = next_rate(v, approach_speed(h, in_flare, p), dv_max);
+    const double h_next = h + 0.5 * (v_prev + v) * dt;
+    if (h_next <= 0.0) return t - dt + dt * h / (h - h_next);
+    h = h_next;
+  }
+  return std::numeric_limits<double>::infinity();
 }
 
 }  // namespace deckland::planner

@@ -37,26 +37,6 @@ void TouchdownTimingParams::validate() const {
           tilt_weight);
 }
 
-double approach_guide_time_to_touchdown(double h0_m, double v0_mps, bool in_flare,
-                                        const mission::LandingProfile& p) {
-  // approach_guide()'s rule (approach_guide.cpp) on a 0.01 s grid.
-  constexpr double dt = 0.01, limit_s = 60.0;
-  if (!std::isfinite(h0_m)) return std::numeric_limits<double>::infinity();
-  if (h0_m <= 0.0) return 0.0;
-  const double dv_max = p.guide_accel_mps2 * dt;
-  double h = h0_m, v = std::isfinite(v0_mps) ? v0_mps : 0.0;
-  for (double t = dt; t <= limit_s; t += dt) {
-    const double v_app = !in_flare && h > p.flare_height_m ? p.landing_approach_velocity_mps
-                                                           : p.flare_approach_velocity_mps;
-    const double v_prev = v;
-    v += std::clamp(-v_app - v, -dv_max, dv_max);
-    const double h_next = h + 0.5 * (v_prev + v) * dt;
-    if (h_next <= 0.0) return t - dt + dt * h / (h - h_next);
-    h = h_next;
-  }
-  return std::numeric_limits<double>::infinity();
-}
-
 TouchdownTimer::TouchdownTimer(const TouchdownTimingParams& params) : params_(validated(params)) {}
 
 void TouchdownTimer::reset() {

@@ -34,4 +34,10 @@ ApproachGuide approach_guide(double h0_m, double v0_mps, bool in_flare,
                              double floor_m = -std::numeric_limits<double>::infinity(),
                              double hold_m = -std::numeric_limits<double>::infinity());
 
+/// The guide's time from feet height h0_m and rate v0_mps above the deck to the touchdown
+/// (height 0), by the rule of approach_guide() without a hold [s]. Infinite if it never
+/// arrives within 60 s.
+double approach_guide_time_to_touchdown(double h0_m, double v0_mps, bool in_flare,
+                                        const mission::LandingProfile& profile);
+
 }  // namespace deckland::planner

@@ -32,6 +32,7 @@
 
 #include "deckland/math/euler_state.hpp"
 #include "deckland/mission/landing_profile.hpp"
+#include "deckland/planner/approach_guide.hpp"  // approach_guide_time_to_touchdown
 
 namespace deckland::planner {
 
@@ -70,12 +71,6 @@ struct DeckMotionWindow {
   double step_s = 0.1;
   std::span<const math::EulerState> pad{};
 };
-
-/// The guide's time from feet height h0_m and rate v0_mps above the deck to the touchdown
-/// (height 0), by the rule of approach_guide() without a hold [s]. Infinite if it never
-/// arrives within 60 s.
-double approach_guide_time_to_touchdown(double h0_m, double v0_mps, bool in_flare,
-                                        const mission::LandingProfile& profile);
 
 /// What update() decided.
 struct TimingDecision {
