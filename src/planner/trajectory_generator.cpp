@@ -29,30 +29,36 @@ bool finite(const math::EulerState& s) {
   return s.to_vector().allFinite();
 }
 
-/// A speed that starts at v0 and moves toward v_max at no more than accel, at time t [m/s].
-double ramp_speed(double v0, double v_max, double accel, double t) {
+/// A speed that starts at v0 and moves toward v_max at no more than accel: at time t, the
+/// speed [m/s] and the distance covered since 0 [m].
+struct Ramp {
+  double speed;
+  double distance;
+};
+Ramp ramp(double v0, double v_max, double accel, double t) {
   const double v = std::clamp(v0, -v_max, v_max);
-  return v < v_max ? std::min(v_max, v + accel * t) : v_max;
-}
-
-/// The distance that speed covers in [0, t] [m].
-double ramp_distance(double v0, double v_max, double accel, double t) {
-  const double v = std::clamp(v0, -v_max, v_max);
+  const double speed = v < v_max ? std::min(v_max, v + accel * t) : v_max;
   const double t_ramp = std::max(0.0, (v_max - v) / accel);
-  if (t <= t_ramp) return v * t + 0.5 * accel * t * t;
-  return v * t_ramp + 0.5 * accel * t_ramp * t_ramp + v_max * (t - t_ramp);
+  if (t <= t_ramp) return {speed, v * t + 0.5 * accel * t * t};
+  return {speed, v * t_ramp + 0.5 * accel * t_ramp * t_ramp + v_max * (t - t_ramp)};
 }
 
-/// A heading from yaw0 toward target at no more than rate, at time t [rad].
-double yaw_toward(double yaw0, double target, double rate, double t) {
+/// A heading that turns from yaw0 toward target at no more than rate: at time t, the
+/// heading [rad] and its rate, +-rate while it turns and target_rate once there [rad/s].
+struct Turn {
+  double yaw;
+  double rate;
+};
+Turn turn_toward(double yaw0, double target, double rate, double t, double target_rate) {
   const double err = math::wrap_angle(target - yaw0);
-  return yaw0 + std::clamp(err, -rate * t, rate * t);
+  return {yaw0 + std::clamp(err, -rate * t, rate * t),
+          std::abs(err) > rate * t ? std::copysign(rate, err) : target_rate};
 }
 
-/// That heading's rate at time t: +-rate while it turns, target_rate once there [rad/s].
-double yaw_rate_toward(double yaw0, double target, double rate, double t, double target_rate) {
-  const double err = math::wrap_angle(target - yaw0);
-  return std::abs(err) > rate * t ? std::copysign(rate, err) : target_rate;
+/// Sets the reference's heading and heading rate from a Turn.
+void set_heading(Vector12& r, const Turn& turn) {
+  r(idx::kYaw) = turn.yaw;
+  r(idx::kYawRate) = turn.rate;
 }
 
 bool is_navigation(State s) {
@@ -204,24 +210,16 @@ bool TrajectoryGenerator::build_reference(const UavPlanState& uav, State state,
         // The climb starts at the UAV's own vertical speed and changes at most at
         // reference_accel_mps2 (a step to the climb speed saturated the rotors over the first
         // stages: each flight's first plan took ~500 QP iterations).
-        const double v0 = std::copysign(1.0, dz) * x.v_w.z();
-        const double run =
-            ramp_distance(v0, params_.climb_speed_mps, params_.reference_accel_mps2, tk);
-        const double step = std::min(std::abs(dz), run);
+        const Ramp climb = ramp(std::copysign(1.0, dz) * x.v_w.z(), params_.climb_speed_mps,
+                                params_.reference_accel_mps2, tk);
         r.segment<2>(idx::kX) = x.p_w.head<2>();
-        r(idx::kZ) = x.p_w.z() + std::copysign(step, dz);
-        r(idx::kVz) =
-            std::abs(dz) > run
-                ? std::copysign(
-                      ramp_speed(v0, params_.climb_speed_mps, params_.reference_accel_mps2, tk), dz)
-                : 0.0;
+        r(idx::kZ) = x.p_w.z() + std::copysign(std::min(std::abs(dz), climb.distance), dz);
+        r(idx::kVz) = std::abs(dz) > climb.distance ? std::copysign(climb.speed, dz) : 0.0;
         double yaw = x.euler.z();
         if (have_deck && (pad.p_w - x.p_w).head<2>().norm() > 2.0) {
           yaw = std::atan2(pad.p_w.y() - x.p_w.y(), pad.p_w.x() - x.p_w.x());
         }
-        r(idx::kYaw) = yaw_toward(x.euler.z(), yaw, params_.reference_yaw_rate_radps, tk);
-        r(idx::kYawRate) =
-            yaw_rate_toward(x.euler.z(), yaw, params_.reference_yaw_rate_radps, tk, 0.0);
+        set_heading(r, turn_toward(x.euler.z(), yaw, params_.reference_yaw_rate_radps, tk, 0.0));
         break;
       }
       case State::kApproach: {
@@ -234,20 +232,17 @@ bool TrajectoryGenerator::build_reference(const UavPlanState& uav, State state,
         // reference_accel_mps2 up to the approach speed.
         const Eigen::Vector2d dir =
             dist > 1e-6 ? Eigen::Vector2d(to_usv / dist) : Eigen::Vector2d::Zero();
-        const double v0 = x.v_w.head<2>().dot(dir);
-        const double reach =
-            ramp_distance(v0, params_.approach_speed_mps, params_.reference_accel_mps2, tk);
-        const double speed =
-            ramp_speed(v0, params_.approach_speed_mps, params_.reference_accel_mps2, tk);
-        r.segment<2>(idx::kX) = dist > reach ? Eigen::Vector2d(x.p_w.head<2>() + reach * dir)
-                                             : Eigen::Vector2d(pad.p_w.head<2>());
+        const Ramp carrot = ramp(x.v_w.head<2>().dot(dir), params_.approach_speed_mps,
+                                 params_.reference_accel_mps2, tk);
+        const bool far = dist > carrot.distance;
+        r.segment<2>(idx::kX) = far ? Eigen::Vector2d(x.p_w.head<2>() + carrot.distance * dir)
+                                    : Eigen::Vector2d(pad.p_w.head<2>());
         r.segment<2>(idx::kVx) =
-            dist > reach ? Eigen::Vector2d(speed * dir) : Eigen::Vector2d(pad.v_w.head<2>());
+            far ? Eigen::Vector2d(carrot.speed * dir) : Eigen::Vector2d(pad.v_w.head<2>());
         r(idx::kZ) = profile_.approach_altitude_m;
         const double heading = dist > 2.0 ? std::atan2(to_usv.y(), to_usv.x()) : pad.euler.z();
-        r(idx::kYaw) = yaw_toward(x.euler.z(), heading, params_.reference_yaw_rate_radps, tk);
-        r(idx::kYawRate) =
-            yaw_rate_toward(x.euler.z(), heading, params_.reference_yaw_rate_radps, tk, 0.0);
+        set_heading(r,
+                    turn_toward(x.euler.z(), heading, params_.reference_yaw_rate_radps, tk, 0.0));
         break;
       }
       case State::kTracking:
@@ -261,9 +256,8 @@ bool TrajectoryGenerator::build_reference(const UavPlanState& uav, State state,
         r(idx::kZ) = deck.at(uav.t_s).p_w.z() + profile_.tracking_altitude_m;
         // The pad's heading, turned to at no more than the reference yaw rate (after the
         // Approach the UAV faces the boat, not along its deck: up to half a turn).
-        r(idx::kYaw) = yaw_toward(x.euler.z(), pad.euler.z(), params_.reference_yaw_rate_radps, tk);
-        r(idx::kYawRate) = yaw_rate_toward(
-            x.euler.z(), pad.euler.z(), params_.reference_yaw_rate_radps, tk, pad.euler_rate.z());
+        set_heading(r, turn_toward(x.euler.z(), pad.euler.z(), params_.reference_yaw_rate_radps, tk,
+                                   pad.euler_rate.z()));
         break;
       }
       case State::kDescent:
