@@ -11,14 +11,13 @@
 #include <string>
 #include <vector>
 
-#include <time.h>
-
 #include <Eigen/Cholesky>
 #include <Eigen/StdVector>
 #include "deckland/app/commands.hpp"
 #include "deckland/app/yaml_config.hpp"
 
 #include "deckland/mpc/alglib_qp.hpp"
+#include "deckland/onboard/cycle_timing.hpp"
 #include "replay_landing.hpp"
 
 namespace deckland::app {
@@ -32,12 +31,7 @@ Timing summarise(const std::vector<double>& v) {
           v.empty() ? 0.0 : *std::max_element(v.begin(), v.end())};
 }
 
-/// CPU time of this thread [us]: excludes the time the thread was preempted.
-double thread_cpu_us() {
-  timespec ts{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return static_cast<double>(ts.tv_sec) * 1e6 + static_cast<double>(ts.tv_nsec) * 1e-3;
-}
+using onboard::thread_cpu_us;  // excludes the time the thread was preempted
 
 /// Runs the recorded cycles in order `passes` times (the warm start follows the landing as
 /// it did in the replay; each pass starts cold). Returns per-cycle times of all passes and

@@ -69,6 +69,18 @@ std::string_view to_string(MpcStatus status) {
   return "unknown";
 }
 
+namespace {
+
+/// The whole MPC stages (rounded, in [0, N]) from a plan at t_then to a solve at t_now;
+/// if_not_finite when either time is not finite.
+int stages_passed(double t_then, double t_now, int if_not_finite) {
+  // Clamped to the horizon first: past it every staged entry falls off anyway.
+  const double stages = std::clamp((t_now - t_then) / kStepS, 0.0, static_cast<double>(kN));
+  return std::isfinite(stages) ? static_cast<int>(std::lround(stages)) : if_not_finite;
+}
+
+}  // namespace
+
 struct LandingMpc::Workspace {
   MpcQp qp;
   MpcDualActiveSet solver;
@@ -360,9 +372,7 @@ std::span<const ActiveConstraint> LandingMpc::shifted_working_set(double t_s) {
   // shift of one stage per cycle at 50 Hz put every kept constraint 0.8 stage off, and the
   // solves after a phase change took hundreds of iterations.)
   Workspace& w = *ws_;
-  // Clamped to the horizon first: past it every staged entry falls off anyway.
-  const double stages = std::clamp((t_s - w.warm_t) / kStepS, 0.0, static_cast<double>(kN));
-  const int shift = std::isfinite(stages) ? static_cast<int>(std::lround(stages)) : 0;
+  const int shift = stages_passed(w.warm_t, t_s, 0);
   int n = 0;
   for (int i = 0; i < w.warm_count; ++i) {
     ActiveConstraint s = w.warm[static_cast<std::size_t>(i)];
@@ -385,8 +395,7 @@ void LandingMpc::fallback(double t_s, const Eigen::Vector4d& u_prev, MpcResult& 
   // start is): u'_k = u_(k+s), so du'_0 = du_1 + .. + du_s and du'_k = du_(k+s), zero past
   // its horizon (u_prev is the previous plan's u_0). Without one, hold u_prev.
   if (w.has_prev) {
-    const double stages = std::clamp((t_s - w.prev_t) / kStepS, 0.0, static_cast<double>(kN));
-    const int s = std::isfinite(stages) ? static_cast<int>(std::lround(stages)) : kN;
+    const int s = stages_passed(w.prev_t, t_s, kN);
     Eigen::Vector4d du0 = Eigen::Vector4d::Zero();
     for (int m = 1; m <= s && m < kN; ++m) du0 += w.prev_du.segment<kNu>(m * kNu);
     for (int k = 1; k < kN; ++k) {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <ctime>
 #include <limits>
 
 namespace deckland::onboard {
@@ -78,6 +79,12 @@ void CycleTimings::record(mission::Phase phase, double solve_us, double cycle_du
   const int i = timed_phase_index(phase);
   if (i >= 0 && std::isfinite(solve_us))
     planner_solve_us[static_cast<std::size_t>(i)].add(solve_us);
+}
+
+double thread_cpu_us() {
+  timespec ts{};
+  if (clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts) != 0) return -1.0;
+  return static_cast<double>(ts.tv_sec) * 1e6 + static_cast<double>(ts.tv_nsec) * 1e-3;
 }
 
 void CycleTimings::merge(const CycleTimings& other) {

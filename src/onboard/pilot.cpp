@@ -7,7 +7,6 @@
 #include <array>
 #include <chrono>
 #include <cmath>
-#include <ctime>
 #include <stdexcept>
 #include <string>
 
@@ -172,15 +171,6 @@ bool Pilot::prediction_feasible() const {
   }
   return mission::evaluate_feasibility(samples, mpc::kStepS, params_.feasibility).feasible();
 }
-
-namespace {
-/// The calling thread's CPU time [us] (negative where the clock is missing).
-double thread_cpu_us() {
-  timespec ts{};
-  if (clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts) != 0) return -1.0;
-  return static_cast<double>(ts.tv_sec) * 1e6 + static_cast<double>(ts.tv_nsec) * 1e-3;
-}
-}  // namespace
 
 const CycleOutput& Pilot::cycle(const CycleInput& in) {
   const auto t_start = std::chrono::steady_clock::now();

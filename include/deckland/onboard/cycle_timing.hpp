@@ -75,4 +75,8 @@ struct CycleTimings {
 /// The index of a phase in kTimedPhases, -1 for kNone.
 int timed_phase_index(mission::Phase p);
 
+/// The calling thread's CPU time (CLOCK_THREAD_CPUTIME_ID) [us]; negative where the clock is
+/// missing.
+double thread_cpu_us();
+
 }  // namespace deckland::onboard
