@@ -6,7 +6,6 @@
 #include <complex>
 #include <stdexcept>
 #include <string>
-#include <type_traits>
 
 namespace deckland::estimation {
 
@@ -172,6 +171,7 @@ DiscreteModel discretize(const UsvModelParams& p, const WaveFrequencies& freq, d
   van_loan(restoring_block(p.roll, freq, z), dt, d.F_r[1], d.Q_r[1]);
   van_loan(restoring_block(p.pitch, freq, z), dt, d.F_r[2], d.Q_r[2]);
   van_loan(rest_block(p), dt, d.F_rest, d.Q_rest);
+  d.index_nonzeros();
   return d;
 }
 
@@ -206,38 +206,77 @@ void DiscreteModel::propagate_mean(StateVector& x) const {
   x.segment<kRestBlock>(sidx::kRest) = (F_rest * x.segment<kRestBlock>(sidx::kRest)).eval();
 }
 
-namespace {
-/// Calls f(j, F_j, Q_j, offset_j) for the six diagonal blocks of the model, in state order.
-template <class Fn>
-void for_each_block(const DiscreteModel& m, Fn&& f) {
-  f(0, m.F_h[0], m.Q_h[0], sidx::kX);
-  f(1, m.F_h[1], m.Q_h[1], sidx::kY);
-  f(2, m.F_r[0], m.Q_r[0], sidx::kZ);
-  f(3, m.F_r[1], m.Q_r[1], sidx::kRoll);
-  f(4, m.F_r[2], m.Q_r[2], sidx::kPitch);
-  f(5, m.F_rest, m.Q_rest, sidx::kRest);
+SparseBlock SparseBlock::of(const Eigen::Matrix<double, kBlock, kBlock>& F) {
+  SparseBlock s;
+  std::uint8_t n = 0;
+  for (int r = 0; r < kBlock; ++r) {
+    s.row_begin[static_cast<std::size_t>(r)] = n;
+    for (int c = 0; c < kBlock; ++c) {
+      if (F(r, c) == 0.0) continue;
+      s.col[n] = static_cast<std::uint8_t>(c);
+      s.value[n] = F(r, c);
+      ++n;
+    }
+  }
+  s.row_begin[kBlock] = n;
+  return s;
 }
+
+namespace {
+using Block = Eigen::Matrix<double, kBlock, kBlock>;
+
+/// The six diagonal blocks of F (or of Qd) in state order; block b starts at state b * kBlock.
+std::array<const Block*, kNumBlocks> blocks(const DiscreteModel& m, bool noise) {
+  if (noise) return {&m.Q_h[0], &m.Q_h[1], &m.Q_r[0], &m.Q_r[1], &m.Q_r[2], &m.Q_rest};
+  return {&m.F_h[0], &m.F_h[1], &m.F_r[0], &m.F_r[1], &m.F_r[2], &m.F_rest};
+}
+static_assert(sidx::kY == kBlock && sidx::kZ == 2 * kBlock && sidx::kRoll == 3 * kBlock &&
+              sidx::kPitch == 4 * kBlock && sidx::kRest == 5 * kBlock);
 }  // namespace
+
+void DiscreteModel::index_nonzeros() {
+  const auto F = blocks(*this, false);
+  for (std::size_t b = 0; b < F.size(); ++b) F_nonzeros[b] = SparseBlock::of(*F[b]);
+}
 
 void DiscreteModel::propagate_covariance(StateMatrix& P) const {
   // F is block-diagonal, so block (i, j) of F P F^T is F_i P_ij F_j^T. The upper blocks
-  // (j >= i) are computed with fixed-size products and mirrored, so P stays exactly
-  // symmetric (the lower blocks of the input are not read).
-  for_each_block(*this, [&](int i, const auto& Fi, const auto& Qi, int oi) {
-    constexpr int Bi = std::remove_cvref_t<decltype(Fi)>::RowsAtCompileTime;
-    for_each_block(*this, [&](int j, const auto& Fj, const auto& /*Qj*/, int oj) {
-      constexpr int Bj = std::remove_cvref_t<decltype(Fj)>::RowsAtCompileTime;
-      if (j < i) return;
-      const Eigen::Matrix<double, Bi, Bj> FP = Fi.lazyProduct(P.template block<Bi, Bj>(oi, oj));
-      const Eigen::Matrix<double, Bi, Bj> U = FP.lazyProduct(Fj.transpose());
-      if (i != j) {
-        P.template block<Bi, Bj>(oi, oj) = U;
-        P.template block<Bj, Bi>(oj, oi) = U.transpose();
-      } else if constexpr (Bi == Bj) {
-        P.template block<Bi, Bj>(oi, oj) = U + Qi;
+  // (j >= i) are computed over the nonzeros of F_i and F_j and mirrored, so P stays exactly
+  // symmetric (the lower blocks of the input are not read). F_i P_ij is taken row by row
+  // (a row of F_i picks rows of P_ij), then each entry of (F_i P_ij) F_j^T is a short dot
+  // product of one of its rows with one sparse row of F_j.
+  using RowBlock = Eigen::Matrix<double, kBlock, kBlock, Eigen::RowMajor>;
+  const auto Q = blocks(*this, true);
+  for (int i = 0; i < kNumBlocks; ++i) {
+    const SparseBlock& Fi = F_nonzeros[static_cast<std::size_t>(i)];
+    const int oi = i * kBlock;
+    for (int j = i; j < kNumBlocks; ++j) {
+      const SparseBlock& Fj = F_nonzeros[static_cast<std::size_t>(j)];
+      const int oj = j * kBlock;
+      const RowBlock X = P.block<kBlock, kBlock>(oi, oj);
+      RowBlock W;  // F_i P_ij
+      for (int r = 0; r < kBlock; ++r) {
+        W.row(r).setZero();
+        for (int e = Fi.row_begin[static_cast<std::size_t>(r)];
+             e < Fi.row_begin[static_cast<std::size_t>(r) + 1]; ++e) {
+          W.row(r) +=
+              Fi.value[static_cast<std::size_t>(e)] * X.row(Fi.col[static_cast<std::size_t>(e)]);
+        }
       }
-    });
-  });
+      for (int r = 0; r < kBlock; ++r) {
+        for (int c = (i == j) ? r : 0; c < kBlock; ++c) {
+          double u = 0.0;
+          for (int e = Fj.row_begin[static_cast<std::size_t>(c)];
+               e < Fj.row_begin[static_cast<std::size_t>(c) + 1]; ++e) {
+            u += W(r, Fj.col[static_cast<std::size_t>(e)]) * Fj.value[static_cast<std::size_t>(e)];
+          }
+          if (i == j) u += (*Q[static_cast<std::size_t>(i)])(r, c);
+          P(oi + r, oj + c) = u;
+          P(oj + c, oi + r) = u;
+        }
+      }
+    }
+  }
 }
 
 StateMatrix DiscreteModel::dense_F() const {

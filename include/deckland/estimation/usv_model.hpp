@@ -32,6 +32,7 @@
 
 #include <Eigen/Core>
 #include <array>
+#include <cstdint>
 #include <numbers>
 
 namespace deckland::estimation {
@@ -189,6 +190,24 @@ struct BlockModel {
   Eigen::Matrix<double, N, N> Qc = Eigen::Matrix<double, N, N>::Zero();
 };
 
+/// Every diagonal block of the model has the same size (the covariance step relies on it).
+inline constexpr int kBlock = kRestBlock;
+static_assert(kHorizontalBlock == kBlock && kRestoringBlock == kBlock);
+inline constexpr int kNumBlocks = kNs / kBlock;
+
+/// The nonzero entries of one block of F, row by row in increasing column order. The
+/// blocks are mostly zero: a wave oscillator's two rows touch only that oscillator, the
+/// biases and the equilibria only themselves, so about 30 of a block's 81 entries are
+/// nonzero (10 in the rest block), and the covariance step skips the rest.
+struct SparseBlock {
+  std::array<std::uint8_t, kBlock + 1>
+      row_begin{};  ///< row r: entries [row_begin[r], row_begin[r + 1])
+  std::array<std::uint8_t, kBlock * kBlock> col{};
+  std::array<double, kBlock * kBlock> value{};
+
+  static SparseBlock of(const Eigen::Matrix<double, kBlock, kBlock>& F);
+};
+
 /// The discrete model over one step: x_{k+1} = F x_k + w, w ~ N(0, Qd), stored per block
 /// (F is block diagonal; the blocks are the DOFs and the rest block).
 struct DiscreteModel {
@@ -199,11 +218,17 @@ struct DiscreteModel {
   std::array<Eigen::Matrix<double, kRestoringBlock, kRestoringBlock>, 3> Q_r{};
   Eigen::Matrix<double, kRestBlock, kRestBlock> F_rest{};
   Eigen::Matrix<double, kRestBlock, kRestBlock> Q_rest{};
+  /// The nonzeros of the six F blocks in state order (surge, sway, heave, roll, pitch,
+  /// rest): set by discretize(), and by index_nonzeros() after F is edited by hand.
+  std::array<SparseBlock, kNumBlocks> F_nonzeros{};
 
+  /// Indexes the nonzeros of the F blocks for propagate_covariance().
+  void index_nonzeros();
   /// x <- F x.
   void propagate_mean(StateVector& x) const;
   /// P <- F P F^T + Qd, block pair by block pair (F_i P_ij F_j^T over the upper blocks,
-  /// mirrored): reads the upper triangle of P and leaves P exactly symmetric.
+  /// over the nonzeros of F only, mirrored): reads the upper triangle of P and leaves P
+  /// exactly symmetric.
   void propagate_covariance(StateMatrix& P) const;
   /// The dense F and Qd (tests, diagnostics).
   StateMatrix dense_F() const;

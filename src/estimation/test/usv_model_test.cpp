@@ -35,6 +35,25 @@ TEST(UsvModel, BlockPropagationEqualsDenseProduct) {
   d.propagate_mean(x);
   EXPECT_LT((P - expected_P).cwiseAbs().maxCoeff(), 1e-9);
   EXPECT_LT((x - expected_x).cwiseAbs().maxCoeff(), 1e-12);
+  EXPECT_TRUE(P == P.transpose()) << "the covariance step must leave P exactly symmetric";
+}
+
+TEST(UsvModel, CovarianceStepSkipsOnlyTheZerosOfF) {
+  // The sparse step indexes F's nonzeros: most of each block is zero, and a hand-edited F
+  // (index_nonzeros() again) is followed, including an entry that was zero before.
+  DiscreteModel d = discretize(UsvModelParams{}, three(), 0.01);
+  int nonzeros = 0;
+  for (const SparseBlock& b : d.F_nonzeros) nonzeros += b.row_begin.back();
+  EXPECT_LT(nonzeros, kNumBlocks * kBlock * kBlock / 2);
+  EXPECT_GT(nonzeros, kNs);  // at least the diagonal and the couplings
+  d.F_rest(0, 8) = 0.3;      // yaw <- heading bias: zero in the model
+  d.index_nonzeros();
+  StateMatrix P = StateMatrix::Random();
+  P = (P * P.transpose()).eval();
+  const StateMatrix F = d.dense_F();
+  const StateMatrix expected = F * P * F.transpose() + d.dense_Q();
+  d.propagate_covariance(P);
+  EXPECT_LT((P - expected).cwiseAbs().maxCoeff(), 1e-12 * expected.cwiseAbs().maxCoeff());
 }
 
 TEST(UsvModel, ProcessNoiseMatchesIntegralForm) {
