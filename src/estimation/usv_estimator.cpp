@@ -169,6 +169,10 @@ void UsvEstimator::refresh_accel_rows() {
   // acceleration is observed through the velocity it makes (GNSS, tags, UVDAR).
   accel_rows_.col(sidx::kAx).setZero();
   accel_rows_.col(sidx::kAy).setZero();
+  n_accel_cols_ = 0;
+  for (int j = 0; j < kNs; ++j) {
+    if (!accel_rows_.col(j).isZero(0.0)) accel_cols_[static_cast<std::size_t>(n_accel_cols_++)] = j;
+  }
 }
 
 StateMatrix UsvEstimator::initial_covariance() const {

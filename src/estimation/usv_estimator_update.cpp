@@ -46,10 +46,60 @@ constexpr std::array<int, 1> kUvdarYawIdx{sidx::kYaw};
 constexpr std::array<int, 6> kDeckRangeIdx{sidx::kX,    sidx::kY,     sidx::kZ,
                                            sidx::kRoll, sidx::kPitch, sidx::kYaw};
 
+/// R_w_b of a state's Euler angles, computed again only when they change: most of a
+/// numerical Jacobian's perturbations leave the attitude alone.
+class RotationOf {
+ public:
+  const Eigen::Matrix3d& operator()(const StateVector& x) {
+    const Eigen::Vector3d e = euler(x);
+    if (!(e.array() == last_.array()).all()) {
+      last_ = e;
+      R_ = math::rotation_from_euler(e);
+    }
+    return R_;
+  }
+
+ private:
+  Eigen::Vector3d last_ = Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
+  Eigen::Matrix3d R_ = Eigen::Matrix3d::Identity();
+};
+
 /// Log map of SO(3) as a rotation vector.
 Eigen::Vector3d log_so3(const Eigen::Matrix3d& R) {
   const Eigen::AngleAxisd aa(R);
   return aa.angle() * aa.axis();
+}
+
+}  // namespace
+
+namespace {
+
+/// P H^T and H P H^T over the Jacobian's nonzero columns idx (H is zero elsewhere).
+template <int M>
+void project(const StateMatrix& P, const Eigen::Matrix<double, M, kNs>& H, const int* idx,
+             int n_idx, Eigen::Matrix<double, kNs, M>& PHt, Eigen::Matrix<double, M, M>& HPHt) {
+  PHt.setZero();
+  for (int i = 0; i < n_idx; ++i) PHt.noalias() += P.col(idx[i]) * H.col(idx[i]).transpose();
+  HPHt.setZero();
+  for (int i = 0; i < n_idx; ++i) HPHt.noalias() += H.col(idx[i]) * PHt.row(idx[i]);
+}
+
+/// The Kalman step with S = L L^T: x += P H^T S^-1 nu and P -= W^T W, W = L^-1 H P (M x kNs),
+/// which is K S K^T with K = P H^T S^-1 (the standard form P - K H P), computed on the lower
+/// triangle and mirrored, so P stays exactly symmetric.
+template <int M>
+void kalman_step(const Eigen::LLT<Eigen::Matrix<double, M, M>>& llt,
+                 const Eigen::Matrix<double, kNs, M>& PHt,
+                 const Eigen::Matrix<double, M, 1>& S_inv_nu, StateVector& x, StateMatrix& P) {
+  x.noalias() += PHt * S_inv_nu;
+  const Eigen::Matrix<double, M, kNs> W = llt.matrixL().solve(PHt.transpose());
+  for (int c = 0; c < kNs; ++c) {
+    for (int r = c; r < kNs; ++r) {
+      const double v = P(r, c) - W.col(r).dot(W.col(c));
+      P(r, c) = v;
+      P(c, r) = v;
+    }
+  }
 }
 
 }  // namespace
@@ -73,19 +123,21 @@ void UsvEstimator::update(Channel ch, Entry& e, int sub, Fn&& innovation, const 
     xp(j) = x_(j);
     H.col(j) = -(a - b) / (2.0 * h);
   }
-  const Eigen::Matrix<double, kNs, M> PHt = P_ * H.transpose();
+  Eigen::Matrix<double, kNs, M> PHt;
+  MatM HPHt;
+  project<M>(P_, H, idx, n_idx, PHt, HPHt);
   // The filter's noise model: the sensor's reported covariance, scaled by
   // measurement_noise_scale^2 (1: as the sensor reports it).
   const double ns = params_.measurement_noise_scale;
-  MatM S = H * PHt + (ns * ns) * R;
+  MatM S = HPHt + (ns * ns) * R;
   S = (0.5 * (S + S.transpose())).eval();
   const Eigen::LLT<MatM> llt(S);
   // The gate decides on the first pass; re-propagation repeats that decision, so a
   // late measurement cannot flip the fate of the ones after it.
   const bool first = !e.done;
-  const double nis = (llt.info() == Eigen::Success && nu.allFinite())
-                         ? nu.dot(llt.solve(nu))
-                         : std::numeric_limits<double>::infinity();
+  const bool solvable = llt.info() == Eigen::Success && nu.allFinite();
+  const VecM S_inv_nu = solvable ? VecM(llt.solve(nu)) : VecM::Zero();
+  const double nis = solvable ? nu.dot(S_inv_nu) : std::numeric_limits<double>::infinity();
   if (!std::isfinite(nis)) return;
   const std::size_t si = static_cast<std::size_t>(sub);
   if (first) {
@@ -113,22 +165,18 @@ void UsvEstimator::update(Channel ch, Entry& e, int sub, Fn&& innovation, const 
       P_.row(idx[i]) *= s;
       P_.col(idx[i]) *= s;
     }
-    const Eigen::Matrix<double, kNs, M> PHt2 = P_ * H.transpose();
-    MatM S2 = H * PHt2 + R;
+    Eigen::Matrix<double, kNs, M> PHt2;
+    MatM HPHt2;
+    project<M>(P_, H, idx, n_idx, PHt2, HPHt2);
+    MatM S2 = HPHt2 + R;
     S2 = (0.5 * (S2 + S2.transpose())).eval();
     const Eigen::LLT<MatM> llt2(S2);
     if (llt2.info() != Eigen::Success) return;
-    const Eigen::Matrix<double, kNs, M> K2 = llt2.solve(PHt2.transpose()).transpose();
-    x_ += K2 * nu;
-    P_ -= K2 * PHt2.transpose();
-    P_ = (0.5 * (P_ + P_.transpose())).eval();
+    kalman_step<M>(llt2, PHt2, VecM(llt2.solve(nu)), x_, P_);
     x_(sidx::kYaw) = math::wrap_angle(x_(sidx::kYaw));
     return;
   }
-  const Eigen::Matrix<double, kNs, M> K = llt.solve(PHt.transpose()).transpose();
-  x_ += K * nu;
-  P_ -= K * PHt.transpose();
-  P_ = (0.5 * (P_ + P_.transpose())).eval();
+  kalman_step<M>(llt, PHt, S_inv_nu, x_, P_);
   x_(sidx::kYaw) = math::wrap_angle(x_(sidx::kYaw));
 }
 
@@ -141,11 +189,11 @@ void UsvEstimator::apply(Entry& e) {
         (sh > 0.0 && sv > 0.0)
             ? Eigen::Matrix3d(Eigen::Vector3d(sh * sh, sh * sh, sv * sv).asDiagonal())
             : g->cov_p_w;
+    RotationOf R_of;
     update<3>(
         Channel::kGnssPosition, e, 0,
         [&](const StateVector& x) -> Eigen::Vector3d {
-          return g->p_w_antenna - (position(x) + math::rotation_from_euler(euler(x)) * r +
-                                   x.segment<3>(sidx::kGnssBias));
+          return g->p_w_antenna - (position(x) + R_of(x) * r + x.segment<3>(sidx::kGnssBias));
         },
         kGnssPosIdx.data(), r.isZero() ? 6 : 9, R_gnss);
     if (g->has_velocity) {
@@ -190,20 +238,26 @@ void UsvEstimator::apply(Entry& e) {
       const double g0 = params_.gravity_mps2;
       const double s = params_.specific_force_model_std_mps2;
       const Eigen::Matrix3d R = imu->cov_f_b + s * s * Eigen::Matrix3d::Identity();
+      RotationOf R_of;
       update<3>(
           Channel::kImuSpecificForce, e, 2,
           [&](const StateVector& x) -> Eigen::Vector3d {
-            const Eigen::Vector3d a_w = accel_rows_ * x + Eigen::Vector3d(0.0, 0.0, g0);
-            return imu->f_b - math::rotation_from_euler(euler(x)).transpose() * a_w;
+            Eigen::Vector3d a_w(0.0, 0.0, g0);
+            for (int i = 0; i < n_accel_cols_; ++i) {
+              const int j = accel_cols_[static_cast<std::size_t>(i)];
+              a_w += accel_rows_.col(j) * x(j);
+            }
+            return imu->f_b - R_of(x).transpose() * a_w;
           },
           kImuForceIdx.data(), 26, R);
     }
   } else if (const auto* tag = std::get_if<sensing::AprilTagMeasurement>(&e.m)) {
     using Vec6 = Eigen::Matrix<double, 6, 1>;
+    RotationOf R_of;
     update<6>(
         Channel::kTagPose, e, 0,
         [&](const StateVector& x) -> Vec6 {
-          const Eigen::Matrix3d R_w_b = math::rotation_from_euler(euler(x));
+          const Eigen::Matrix3d& R_w_b = R_of(x);
           Vec6 nu;
           nu.head<3>() = tag->p_w_pad - (position(x) + R_w_b * r_pad);
           nu.tail<3>() = log_so3(tag->R_w_pad * R_w_b.transpose());
@@ -211,10 +265,11 @@ void UsvEstimator::apply(Entry& e) {
         },
         kTagPoseIdx.data(), 6, tag->cov_w);
   } else if (const auto* uv = std::get_if<sensing::UvdarMeasurement>(&e.m)) {
+    RotationOf R_of;
     update<3>(
         Channel::kUvdarPosition, e, 0,
         [&](const StateVector& x) -> Eigen::Vector3d {
-          return uv->p_w_pad - (position(x) + math::rotation_from_euler(euler(x)) * r_pad);
+          return uv->p_w_pad - (position(x) + R_of(x) * r_pad);
         },
         kUvdarPosIdx.data(), 6, uv->cov_p_w);
     if (uv->has_yaw) {
@@ -232,11 +287,12 @@ void UsvEstimator::apply(Entry& e) {
   } else if (const auto* rf = std::get_if<sensing::DeckRangeMeasurement>(&e.m)) {
     Eigen::Matrix<double, 1, 1> R;
     R(0, 0) = rf->var_z_m2;
+    RotationOf R_of;
     update<1>(
         Channel::kDeckRange, e, 0,
         [&](const StateVector& x) -> Eigen::Matrix<double, 1, 1> {
           // Height of the deck plane (through the pad centre, normal n) at the hit point.
-          const Eigen::Matrix3d R_w_b = math::rotation_from_euler(euler(x));
+          const Eigen::Matrix3d& R_w_b = R_of(x);
           const Eigen::Vector3d p_pad = position(x) + R_w_b * r_pad;
           const Eigen::Vector3d n = R_w_b.col(2);
           const Eigen::Vector2d d = rf->p_w_hit.head<2>() - p_pad.head<2>();

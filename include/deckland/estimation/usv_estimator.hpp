@@ -287,6 +287,9 @@ class UsvEstimator {
   WaveFrequencies freq_{};
   DiscreteModel model_{};
   Eigen::Matrix<double, 3, kNs> accel_rows_ = Eigen::Matrix<double, 3, kNs>::Zero();
+  /// The columns where accel_rows_ is not zero (the IMU model's acceleration sums only those).
+  std::array<int, kNs> accel_cols_{};
+  int n_accel_cols_ = 0;
   WaveFrequencyIdentifier identifier_;
   WaveIdResult last_id_{};
   WaveEncounterTracker encounter_;
