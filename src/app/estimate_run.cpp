@@ -226,12 +226,14 @@ nlohmann::json run_estimate(const sim::Scenario& scenario, const EstimateOptions
     uav.observe_pad(pad, dt);
 
     // Boat sensors over the link.
-    const sensing::BodyTruth usv_truth = sim::usv_body_truth(boat, sc.usv.gravity_mps2);
-    if (const auto m = gnss.step(t, usv_truth)) {
-      counts.count_gnss(*m, sensing::send(link, gnss_q, *m));
-    }
-    if (const auto m = imu.step(t, usv_truth)) {
-      counts.count_imu(*m, sensing::send(link, imu_q, *m));
+    if (gnss.due(t) || imu.due(t)) {
+      const sensing::BodyTruth usv_truth = sim::usv_body_truth(boat, sc.usv.gravity_mps2);
+      if (const auto m = gnss.step(t, usv_truth)) {
+        counts.count_gnss(*m, sensing::send(link, gnss_q, *m));
+      }
+      if (const auto m = imu.step(t, usv_truth)) {
+        counts.count_imu(*m, sensing::send(link, imu_q, *m));
+      }
     }
 
     // The UAV and its sensors, from t = 0.

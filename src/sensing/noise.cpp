@@ -26,12 +26,15 @@ SampleClock::SampleClock(double rate_hz, double t0_s) {
   next_s_ = t0_s;
 }
 
+bool SampleClock::is_due(double t_s) const {
+  // A small tolerance lets t = k * dt of a simulator hit the instants despite rounding.
+  return std::isfinite(t_s) && !(t_s + 1e-6 * period_s_ < next_s_);
+}
+
 bool SampleClock::due(double t_s) {
-  if (!std::isfinite(t_s)) return false;
-  // Instants are t0 + n / rate computed from the index (no accumulated rounding); a small
-  // tolerance lets t = k * dt of a simulator hit them despite rounding of k * dt.
+  // Instants are t0 + n / rate computed from the index (no accumulated rounding).
+  if (!is_due(t_s)) return false;
   const double eps = 1e-6 * period_s_;
-  if (t_s + eps < next_s_) return false;
   const double n_now = std::floor((t_s + eps - t0_s_) / period_s_);
   index_ = std::max(index_ + 1.0, n_now + 1.0);
   next_s_ = t0_s_ + index_ * period_s_;

@@ -112,19 +112,23 @@ void World::Impl::step_boat() {
   }
   const double tb = boat.time();
   pad_track.advance(tb, boat.pad_state());
-  const sensing::BodyTruth truth = usv_body_truth(boat, sc.usv.gravity_mps2);
-  if (auto m = usv_gnss.step(tb, truth)) {
-    if (faults.apply(*m)) {
-      send_boat(gnss_q, *m);
-    } else {
-      ++fault_dropped;
+  // The truth (its acceleration costs a wave sample at every hull point) only when a boat
+  // sensor samples: the IMU at 50 Hz and the GNSS at 5 Hz of the boat's 100 Hz steps.
+  if (usv_gnss.due(tb) || usv_imu.due(tb)) {
+    const sensing::BodyTruth truth = usv_body_truth(boat, sc.usv.gravity_mps2);
+    if (auto m = usv_gnss.step(tb, truth)) {
+      if (faults.apply(*m)) {
+        send_boat(gnss_q, *m);
+      } else {
+        ++fault_dropped;
+      }
     }
-  }
-  if (auto m = usv_imu.step(tb, truth)) {
-    if (faults.apply(*m)) {
-      send_boat(imu_q, *m);
-    } else {
-      ++fault_dropped;
+    if (auto m = usv_imu.step(tb, truth)) {
+      if (faults.apply(*m)) {
+        send_boat(imu_q, *m);
+      } else {
+        ++fault_dropped;
+      }
     }
   }
   if (const std::optional<double> turn = faults.boat_turn_due(tb)) {

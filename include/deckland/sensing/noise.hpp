@@ -21,6 +21,8 @@ class SampleClock {
   /// @throws std::invalid_argument if rate_hz is not finite and > 0.
   explicit SampleClock(double rate_hz, double t0_s = 0.0);
   bool due(double t_s);  ///< NaN/Inf t is never due.
+  /// Whether due(t_s) would be true now, without taking the sample.
+  bool is_due(double t_s) const;
   double period_s() const { return period_s_; }
   double next_s() const { return next_s_; }
 

@@ -58,6 +58,8 @@ class UsvGnss {
 
   /// `usv` is the truth of frame B (p_w = CoG, R_w_x = R_w_b, v_w, omega_x = omega_b).
   std::optional<UsvGnssMeasurement> step(double t_s, const BodyTruth& usv);
+  /// Whether step(t_s, .) takes a sample (the caller may skip computing the truth otherwise).
+  bool due(double t_s) const { return clock_.is_due(t_s); }
 
   const UsvGnssParams& params() const { return params_; }
   /// Current bias in W [m] (for tests and diagnostics; the estimator must not use it).
@@ -114,6 +116,8 @@ class UsvImu {
 
   /// `usv` is the truth of frame B. a_w optional: NaN gives has_specific_force = false.
   std::optional<UsvImuMeasurement> step(double t_s, const BodyTruth& usv);
+  /// Whether step(t_s, .) takes a sample (the caller may skip computing the truth otherwise).
+  bool due(double t_s) const { return clock_.is_due(t_s); }
 
   const UsvImuParams& params() const { return params_; }
   Eigen::Vector3d gyro_bias_b() const;  ///< current gyro bias (diagnostics/tests)

@@ -29,6 +29,20 @@ TEST(SampleClock, FiresAtTheRateAndSkipsRatherThanBunches) {
   EXPECT_THROW({ SampleClock cn(kNaN); }, std::invalid_argument);
 }
 
+TEST(SampleClock, IsDueTellsWithoutTakingTheSample) {
+  SampleClock c(50.0, 0.0);
+  int n = 0;
+  for (int k = 0; k < 300; ++k) {
+    const double t = k * 0.01;
+    const bool asked = c.is_due(t);
+    EXPECT_EQ(asked, c.is_due(t));  // asking again changes nothing
+    EXPECT_EQ(asked, c.due(t)) << "t = " << t;
+    n += asked ? 1 : 0;
+  }
+  EXPECT_EQ(n, 150);  // 3 s at 50 Hz
+  EXPECT_FALSE(c.is_due(kNaN));
+}
+
 TEST(GaussMarkov, RandomWalkVarianceGrowsLinearlyWithTime) {
   const double q = 0.2;  // density [unit/sqrt(s)]
   const BiasParams p = BiasParams::random_walk(0.0, q);
