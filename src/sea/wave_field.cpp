@@ -166,21 +166,49 @@ double ramp_rate(double t, double ramp_s) {
   return 30.0 * w * w / ramp_s;
 }
 
+/// Adds component c's terms at phase theta, given sin(theta) and cos(theta).
+void accumulate(const WaveComponent& c, double s, double co, Terms& out) {
+  const double a = c.amplitude_m, k = c.wavenumber_radpm, w = c.omega_radps, q = c.steepness;
+  out.disp += (q * a * s) * c.direction;
+  out.disp_grad += (q * a * k * co) * (c.direction * c.direction.transpose());
+  out.zeta += a * co;
+  out.zeta_grad -= (a * k * s) * c.direction;
+  out.disp_rate -= (q * a * w * co) * c.direction;
+  out.zeta_rate += a * w * s;
+}
+
+/// Phase of component c at the undisturbed point x0 and time t (eq. 27-28).
+double phase(const WaveComponent& c, const Eigen::Vector2d& x0, double t) {
+  return c.wavenumber_radpm * c.direction.dot(x0) - c.omega_radps * t + c.phase_rad;
+}
+
 template <typename Components>
 void evaluate(const Components& comps, int n, const Eigen::Vector2d& x0, double t, Terms& out) {
   out = Terms{};
   for (int i = 0; i < n; ++i) {
     const WaveComponent& c = comps[static_cast<std::size_t>(i)];
-    const double theta = c.wavenumber_radpm * c.direction.dot(x0) - c.omega_radps * t + c.phase_rad;
-    const double s = std::sin(theta), co = std::cos(theta);
-    const double a = c.amplitude_m, k = c.wavenumber_radpm, w = c.omega_radps, q = c.steepness;
-    out.disp += (q * a * s) * c.direction;
-    out.disp_grad += (q * a * k * co) * (c.direction * c.direction.transpose());
-    out.zeta += a * co;
-    out.zeta_grad -= (a * k * s) * c.direction;
-    out.disp_rate -= (q * a * w * co) * c.direction;
-    out.zeta_rate += a * w * s;
+    const double theta = phase(c, x0, t);
+    accumulate(c, std::sin(theta), std::cos(theta), out);
   }
+}
+
+/// The sample of the surface from the terms at the solved x0, J = d x / d x0, ramp r and
+/// its rate r_dot.
+SurfaceSample surface_of(const Terms& terms, const Eigen::Matrix2d& J, double r, double r_dot,
+                         SurfaceSample out) {
+  out.elevation_m = r * terms.zeta;
+  // Tangents of the parametric surface P(x0) = (x(x0), zeta(x0)):
+  //   T_x0 = (J(0,0), J(1,0), r dzeta/dx0), T_y0 = (J(0,1), J(1,1), r dzeta/dy0).
+  const Eigen::Vector3d tx(J(0, 0), J(1, 0), r * terms.zeta_grad.x());
+  const Eigen::Vector3d ty(J(0, 1), J(1, 1), r * terms.zeta_grad.y());
+  const Eigen::Vector3d n = tx.cross(ty);
+  const double n_norm = n.norm();
+  out.normal_w =
+      n.z() > 0.0 && n_norm > 0.0 ? Eigen::Vector3d(n / n_norm) : Eigen::Vector3d::UnitZ();
+  // d/dt at fixed x0, including the ramp: x = x0 - r disp, zeta = r zeta.
+  const Eigen::Vector2d v_h = -(r * terms.disp_rate + r_dot * terms.disp);
+  out.velocity_w = Eigen::Vector3d(v_h.x(), v_h.y(), r * terms.zeta_rate + r_dot * terms.zeta);
+  return out;
 }
 
 }  // namespace
@@ -224,19 +252,47 @@ SurfaceSample WaveField::sample(const Eigen::Vector2d& p_w, double t) const {
     ++out.newton_iterations;
   }
 
-  out.elevation_m = r * terms.zeta;
-  // Tangents of the parametric surface P(x0) = (x(x0), zeta(x0)):
-  //   T_x0 = (J(0,0), J(1,0), r dzeta/dx0), T_y0 = (J(0,1), J(1,1), r dzeta/dy0).
-  const Eigen::Vector3d tx(J(0, 0), J(1, 0), r * terms.zeta_grad.x());
-  const Eigen::Vector3d ty(J(0, 1), J(1, 1), r * terms.zeta_grad.y());
-  const Eigen::Vector3d n = tx.cross(ty);
-  const double n_norm = n.norm();
-  out.normal_w =
-      n.z() > 0.0 && n_norm > 0.0 ? Eigen::Vector3d(n / n_norm) : Eigen::Vector3d::UnitZ();
-  // d/dt at fixed x0, including the ramp: x = x0 - r disp, zeta = r zeta.
-  const Eigen::Vector2d v_h = -(r * terms.disp_rate + r_dot * terms.disp);
-  out.velocity_w = Eigen::Vector3d(v_h.x(), v_h.y(), r * terms.zeta_rate + r_dot * terms.zeta);
-  return out;
+  return surface_of(terms, J, r, r_dot, out);
+}
+
+void WaveField::sample_line(const Eigen::Vector2d& p0_w, const Eigen::Vector2d& step_w, double t,
+                            std::span<SurfaceSample> out) const {
+  const double r = ramp(t);
+  const double r_dot = ramp_rate(t - params_.ramp_start_s, params_.ramp_s);
+  if (any_steepness_ || !p0_w.allFinite() || !step_w.allFinite() || !std::isfinite(t) ||
+      (r == 0.0 && r_dot == 0.0)) {
+    for (std::size_t k = 0; k < out.size(); ++k) {
+      out[k] = sample(p0_w + static_cast<double>(k) * step_w, t);
+    }
+    return;
+  }
+  // Without steepness x0 = p, so component i's phase is theta_i + k dtheta_i along the
+  // line: (cos, sin) advance by a rotation of dtheta_i, one multiply per point instead of a
+  // sincos (the rounding grows by about one ulp per point).
+  const int n_c = num_components_;
+  std::array<double, kMaxWaveComponents> co{}, si{}, dco{}, dsi{};
+  for (int i = 0; i < n_c; ++i) {
+    const auto u = static_cast<std::size_t>(i);
+    const WaveComponent& c = components_[u];
+    const double theta = phase(c, p0_w, t);
+    const double dtheta = c.wavenumber_radpm * c.direction.dot(step_w);
+    co[u] = std::cos(theta);
+    si[u] = std::sin(theta);
+    dco[u] = std::cos(dtheta);
+    dsi[u] = std::sin(dtheta);
+  }
+  const Eigen::Matrix2d J = Eigen::Matrix2d::Identity();
+  for (SurfaceSample& o : out) {
+    Terms terms;
+    for (int i = 0; i < n_c; ++i) {
+      const auto u = static_cast<std::size_t>(i);
+      accumulate(components_[u], si[u], co[u], terms);
+      const double c_next = co[u] * dco[u] - si[u] * dsi[u];
+      si[u] = si[u] * dco[u] + co[u] * dsi[u];
+      co[u] = c_next;
+    }
+    o = surface_of(terms, J, r, r_dot, SurfaceSample{});
+  }
 }
 
 }  // namespace deckland::sea

@@ -127,13 +127,25 @@ void Usv::sample_level(const StateVector& x, double dt_ahead, double t, WaveLeve
   level.t_s = t;
   level.converged = true;
   level.mean_velocity_w.setZero();
+  // A pontoon's points are equally spaced along x_B, so where they are sampled (each moved
+  // ahead by its own velocity over dt_ahead) is affine in the point's index: one line each.
+  const int n = params_.pontoon.points_per_pontoon;
+  const Eigen::Vector3d d_w = R * Eigen::Vector3d(segment_length_m_, 0.0, 0.0);
+  const Eigen::Vector2d step = (d_w + omega_w.cross(d_w) * dt_ahead).head<2>();
+  for (int side = 0; side < kNumPontoons; ++side) {
+    const auto k0 = static_cast<std::size_t>(side * n);
+    const Eigen::Vector3d r_w = R * points_b_[k0];
+    const Eigen::Vector3d point_v_w = v_w + omega_w.cross(r_w);
+    const Eigen::Vector2d xy0 = (p + r_w + point_v_w * dt_ahead).head<2>();
+    waves_->sample_line(xy0, step, t,
+                        std::span(level.surface.data() + k0, static_cast<std::size_t>(n)));
+    for (int i = 0; i < n; ++i) {
+      level.p_xy[k0 + static_cast<std::size_t>(i)] = xy0 + static_cast<double>(i) * step;
+    }
+  }
   for (int i = 0; i < num_points_; ++i) {
     const auto k = static_cast<std::size_t>(i);
-    const Eigen::Vector3d r_w = R * points_b_[k];
-    const Eigen::Vector3d point_v_w = v_w + omega_w.cross(r_w);
-    const Eigen::Vector2d xy = (p + r_w + point_v_w * dt_ahead).head<2>();
-    const sea::SurfaceSample s = waves_->sample(xy, t);
-    level.p_xy[k] = xy;
+    const sea::SurfaceSample& s = level.surface[k];
     level.elevation[k] = s.elevation_m;
     level.normal[k] = s.normal_w;
     const double nz = s.normal_w.z() > 1e-6 ? s.normal_w.z() : 1e-6;

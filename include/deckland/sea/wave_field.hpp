@@ -27,6 +27,7 @@
 #include <Eigen/Core>
 #include <array>
 #include <cstdint>
+#include <span>
 
 namespace deckland::sea {
 
@@ -120,6 +121,13 @@ class WaveField {
   /// x0 = p_w. The normal is T_x0 x T_y0 normalised, T the tangents of the parametric
   /// surface (x, zeta)(x0).
   SurfaceSample sample(const Eigen::Vector2d& p_w, double t) const;
+
+  /// sample() at the n = out.size() points p0_w + k step_w, k = 0 .. n-1 (a pontoon's
+  /// buoyancy points). Without steepness the phases advance by a fixed rotation along the
+  /// line, so a point costs no sincos; the values agree with sample() to rounding (about
+  /// n ulp). With steepness each point is solved by sample().
+  void sample_line(const Eigen::Vector2d& p0_w, const Eigen::Vector2d& step_w, double t,
+                   std::span<SurfaceSample> out) const;
 
   /// Displaced surface point (x, y, zeta) of the undisturbed point x0 (eq. 27-28).
   Eigen::Vector3d displaced_point(const Eigen::Vector2d& x0, double t) const;

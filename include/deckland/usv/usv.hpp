@@ -174,6 +174,7 @@ class Usv {
     std::array<double, kMaxPoints> elevation{};
     std::array<Eigen::Vector2d, kMaxPoints> gradient{};  ///< d zeta / d(x, y)
     std::array<Eigen::Vector3d, kMaxPoints> normal{};
+    std::array<sea::SurfaceSample, kMaxPoints> surface{};  ///< the samples themselves
     Eigen::Vector3d mean_velocity_w = Eigen::Vector3d::Zero();
   };
 

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <numbers>
 #include <random>
@@ -319,6 +320,37 @@ TEST(WaveField, NonFiniteQueryGivesStillWaterAndFlag) {
   EXPECT_EQ(s.elevation_m, 0.0);
   EXPECT_FALSE(
       f.sample(Eigen::Vector2d(1.0, 0.0), std::numeric_limits<double>::infinity()).converged);
+}
+
+// A pontoon's points: sample_line() is sample() at each point, to rounding without steepness
+// (the phases rotate along the line) and exactly with it (each point is solved).
+TEST(WaveField, LineSamplesAreThePointSamples) {
+  for (const double q : {0.0, 0.5}) {
+    WaveParams p = steep_field(q);
+    p.ramp_s = 20.0;  // mid-ramp: the ramp's rate enters the velocity
+    const WaveField f(p);
+    const Eigen::Vector2d p0(31.0, -12.5), step(0.21, -0.09);
+    std::array<SurfaceSample, 40> line;
+    const double t = 7.3;
+    f.sample_line(p0, step, t, line);
+    for (std::size_t k = 0; k < line.size(); ++k) {
+      const SurfaceSample s = f.sample(p0 + static_cast<double>(k) * step, t);
+      if (q == 0.0) {
+        EXPECT_NEAR(line[k].elevation_m, s.elevation_m, 1e-13) << "k = " << k;
+        EXPECT_LT((line[k].normal_w - s.normal_w).norm(), 1e-13) << "k = " << k;
+        EXPECT_LT((line[k].velocity_w - s.velocity_w).norm(), 1e-13) << "k = " << k;
+      } else {
+        EXPECT_EQ(line[k].elevation_m, s.elevation_m) << "k = " << k;
+        EXPECT_EQ(line[k].normal_w, s.normal_w) << "k = " << k;
+        EXPECT_EQ(line[k].newton_iterations, s.newton_iterations);
+      }
+    }
+    EXPECT_GT(std::abs(line[5].elevation_m - line[30].elevation_m), 1e-3);  // not flat
+  }
+  std::array<SurfaceSample, 3> bad;
+  WaveField(steep_field(0.0))
+      .sample_line(Eigen::Vector2d(std::nan(""), 0.0), Eigen::Vector2d(1.0, 0.0), 1.0, bad);
+  for (const SurfaceSample& s : bad) EXPECT_FALSE(s.converged);
 }
 
 TEST(WaveField, InvalidParamsThrow) {
