@@ -7,12 +7,14 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <map>
 #include <mutex>
+#include <stdexcept>
 #include <string>
 
 #include "deckland/app/simulate.hpp"
@@ -166,6 +168,21 @@ CampaignSpec load_campaign(const std::string& path, const std::optional<int>& ru
   return spec;
 }
 
+namespace {
+/// The same landing: every field equal, NaN metrics matching NaN.
+bool same_landing(const RunRecord& a, const RunRecord& b) {
+  if (a.group != b.group || a.method != b.method || a.seed != b.seed ||
+      a.touchdown != b.touchdown || a.success != b.success || a.outcome != b.outcome) {
+    return false;
+  }
+  for (std::size_t m = 0; m < a.metrics.size(); ++m) {
+    const double x = a.metrics[m], y = b.metrics[m];
+    if (!(x == y) && !(std::isnan(x) && std::isnan(y))) return false;
+  }
+  return true;
+}
+}  // namespace
+
 RunRecord run_campaign_run(const CampaignSpec& spec, int group_index, int run_index,
                            onboard::CycleTimings* timings) {
   const CampaignGroup& g = spec.groups.at(static_cast<std::size_t>(group_index));
@@ -211,7 +228,18 @@ nlohmann::json run_campaign(const CampaignSpec& spec, const CampaignOptions& opt
       [&](int k) {
         const auto [g, i] = todo[static_cast<std::size_t>(k)];
         onboard::CycleTimings t;
-        records[static_cast<std::size_t>(k)] = run_campaign_run(spec, g, i, &t);
+        const RunRecord record = run_campaign_run(spec, g, i, &t);
+        for (int r = 1; r < options.timing_repeats; ++r) {
+          onboard::CycleTimings again;
+          if (!same_landing(run_campaign_run(spec, g, i, &again), record)) {
+            throw std::runtime_error(
+                fmt::format("campaign: run {} of group '{}' came out different when flown again "
+                            "(--timing-repeats): a landing must be a pure function of its seed",
+                            i, spec.groups[static_cast<std::size_t>(g)].name));
+          }
+          if (again.cycle_us.max_us() < t.cycle_us.max_us()) t = again;
+        }
+        records[static_cast<std::size_t>(k)] = record;
         const std::lock_guard<std::mutex> lock(timings_mutex);
         group_timings[static_cast<std::size_t>(g)].merge(t);
       },
@@ -238,7 +266,8 @@ nlohmann::json run_campaign(const CampaignSpec& spec, const CampaignOptions& opt
   for (std::size_t g = 0; g < spec.groups.size(); ++g) {
     timing_by_group[spec.groups[g].name] = group_timings[g];
   }
-  meta.extra["timing"] = campaign_timing_json(timing_by_group, options.jobs);
+  meta.extra["timing"] =
+      campaign_timing_json(timing_by_group, options.jobs, options.timing_repeats);
   meta.extra["resources"] = {
       {"rss_kib_after_first",
        rss_after_first_kib < 0 ? nlohmann::json() : nlohmann::json(rss_after_first_kib)},

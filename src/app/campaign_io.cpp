@@ -415,6 +415,7 @@ nlohmann::json merge_campaign_dirs(const std::vector<std::string>& dirs,
   std::map<std::string, onboard::CycleTimings> timing;
   bool timing_complete = true;
   int timing_jobs = 0;
+  int timing_repeats = std::numeric_limits<int>::max();
   for (std::size_t i = 0; i < dirs.size(); ++i) {
     const std::string summary = (fs::path(dirs[i]) / "summary.json").string();
     CampaignMeta meta = read_campaign_meta(summary);
@@ -437,6 +438,11 @@ nlohmann::json merge_campaign_dirs(const std::vector<std::string>& dirs,
       if (tj.contains("jobs") && tj["jobs"].is_number_integer()) {
         timing_jobs = std::max(timing_jobs, tj["jobs"].get<int>());
       }
+      // The weakest noise rejection among the shards (a shard without the key flew once).
+      const int repeats = tj.contains("repeats") && tj["repeats"].is_number_integer()
+                              ? tj["repeats"].get<int>()
+                              : 1;
+      timing_repeats = std::min(timing_repeats, repeats);
     } else {
       timing_complete = false;
     }
@@ -452,7 +458,9 @@ nlohmann::json merge_campaign_dirs(const std::vector<std::string>& dirs,
   merged.extra.erase("shard");
   merged.extra.erase("resources");
   merged.extra.erase("timing");
-  if (timing_complete) merged.extra["timing"] = campaign_timing_json(timing, timing_jobs);
+  if (timing_complete) {
+    merged.extra["timing"] = campaign_timing_json(timing, timing_jobs, timing_repeats);
+  }
   merged.extra["shard_resources"] = shard_resources;
   merged.extra["merged_from"] = dirs;
   merged.extra["shards_wall_s_sum"] = wall_sum;

@@ -1,5 +1,5 @@
 /// `deckland campaign CAMPAIGN.yaml [--runs N] [--jobs J] [--shard K/N] [--out DIR]
-/// [--seed N]`: Monte Carlo landings; writes DIR/runs.csv and DIR/summary.json
+/// [--seed N] [--timing-repeats K]`: Monte Carlo landings; writes DIR/runs.csv and DIR/summary.json
 /// (README "Campaigns").
 #include <fmt/format.h>
 
@@ -23,6 +23,7 @@ void add_campaign_command(CLI::App& app) {
     std::string out = "out/campaign";
     std::optional<std::uint64_t> seed;
     bool quiet = false;
+    int timing_repeats = 1;
   };
   auto opt = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand("campaign", "Run a Monte Carlo campaign of landings");
@@ -36,6 +37,10 @@ void add_campaign_command(CLI::App& app) {
   cmd->add_option("--out", opt->out, "Output directory for runs.csv and summary.json");
   cmd->add_option("--seed", opt->seed, "Campaign seed (overrides the file)");
   cmd->add_flag("--quiet", opt->quiet, "No progress bar");
+  cmd->add_option("--timing-repeats", opt->timing_repeats,
+                  "Fly each run this many times (the same landing) and keep the timings of the "
+                  "flight with the lowest on-board cycle maximum")
+      ->check(CLI::Range(1, 10));
   cmd->callback([opt] {
     CampaignOptions o;
     o.jobs = opt->jobs > 0 ? opt->jobs
@@ -46,6 +51,7 @@ void add_campaign_command(CLI::App& app) {
     }
     o.out_dir = opt->out;
     o.progress = !opt->quiet;
+    o.timing_repeats = opt->timing_repeats;
     const CampaignSpec spec = load_campaign(opt->campaign, opt->runs, opt->seed);
     const nlohmann::json summary = run_campaign(spec, o);
     fmt::print("{}", format_campaign_table(summary));

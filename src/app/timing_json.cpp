@@ -123,7 +123,7 @@ onboard::CycleTimings timing_from_histograms_json(const nlohmann::json& j,
 }
 
 nlohmann::json campaign_timing_json(const std::map<std::string, onboard::CycleTimings>& groups,
-                                    int jobs) {
+                                    int jobs, int repeats) {
   onboard::CycleTimings all;
   nlohmann::json per_group = nlohmann::json::object();
   for (const auto& [name, t] : groups) {
@@ -135,10 +135,12 @@ nlohmann::json campaign_timing_json(const std::map<std::string, onboard::CycleTi
   nlohmann::json j = timing_stats_json(all);
   j["groups"] = per_group;
   j["jobs"] = jobs;
+  j["repeats"] = repeats;
   j["measured"] =
       "std::chrono::steady_clock around every planner solve (by the phase its cycle ended in) "
       "and every whole on-board cycle (onboard::Pilot::cycle), and the cycle's thread CPU time "
-      "(CLOCK_THREAD_CPUTIME_ID), with `jobs` landings at once; "
+      "(CLOCK_THREAD_CPUTIME_ID), with `jobs` landings at once; each run flown `repeats` "
+      "times, the timings of its flight with the lowest cycle maximum kept; "
       "quantiles are histogram bin edges, at most 2.5 % above the exact value";
   return j;
 }

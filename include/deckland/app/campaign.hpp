@@ -71,6 +71,12 @@ struct CampaignOptions {
   bool sharded = false;   ///< --shard was given (adds "shard": "K/N" to summary.json)
   std::string out_dir;    ///< runs.csv and summary.json go here
   bool progress = false;  ///< progress bar on stderr
+  /// Each run is flown this many times (1-10). A landing is a pure function of its seed, so
+  /// every flight must come out the same (else the campaign fails); the timings kept are
+  /// those of the flight with the lowest on-board cycle maximum. A wall-clock maximum on a
+  /// shared machine can be another process's time slice; a cost of the computation itself
+  /// recurs in every flight (README "Real-time").
+  int timing_repeats = 1;
 };
 
 /// Runs the campaign's runs of this shard on `jobs` threads, writes out_dir/runs.csv and

@@ -32,9 +32,11 @@ onboard::CycleTimings timing_from_histograms_json(const nlohmann::json& j,
                                                   const std::string& where);
 
 /// summary.json's "timing": per group the statistics and the histograms, and the statistics
-/// over all groups; `jobs` is how many landings ran at once (they share the cores).
+/// over all groups; `jobs` is how many landings ran at once (they share the cores), and
+/// `repeats` how many times each run was flown (the timings of its flight with the lowest
+/// cycle maximum are kept: CampaignOptions::timing_repeats).
 nlohmann::json campaign_timing_json(const std::map<std::string, onboard::CycleTimings>& groups,
-                                    int jobs);
+                                    int jobs, int repeats = 1);
 
 /// The per-group timings of a summary.json "timing" (campaign_timing_json's output).
 /// @throws ConfigError naming `where` and the key.

@@ -60,6 +60,28 @@ std::string write_campaign(const fs::path& dir) {
   return (dir / "campaign.yaml").string();
 }
 
+// --timing-repeats flies each run again: the same landing every time, and the timings of
+// one flight (the one with the lowest cycle maximum), not of all of them merged.
+TEST(Campaign, TimingRepeatsFlyTheSameLandingAndKeepOneFlightsTimings) {
+  const fs::path dir = test_dir("repeats");
+  const CampaignSpec spec = load_campaign(write_campaign(dir));
+  CampaignOptions o;
+  o.jobs = 1;
+  o.shard = Shard{1, 4};  // one run
+  o.sharded = true;
+  o.out_dir = (dir / "once").string();
+  const nlohmann::json once = run_campaign(spec, o);
+  o.timing_repeats = 3;
+  o.out_dir = (dir / "thrice").string();
+  const nlohmann::json thrice = run_campaign(spec, o);
+  EXPECT_EQ(read_text(dir / "once" / "runs.csv"), read_text(dir / "thrice" / "runs.csv"));
+  EXPECT_EQ(once["timing"]["repeats"], 1);
+  EXPECT_EQ(thrice["timing"]["repeats"], 3);
+  const long cycles = once["timing"]["onboard_cycle_us"]["count"].get<long>();
+  EXPECT_GT(cycles, 100);
+  EXPECT_EQ(thrice["timing"]["onboard_cycle_us"]["count"].get<long>(), cycles);
+}
+
 TEST(Campaign, RunsCsvIsIdenticalForAnyJobsAndShards) {
   const fs::path dir = test_dir("determinism");
   const std::string path = write_campaign(dir);
