@@ -331,6 +331,9 @@ void visit_planner(V& v, planner::PlannerParams& p, sim::PlanInit& init,
   m.number("follow_rate_hz", p.follow_rate_hz, 0.1, 1000.0);
   m.number("approach_speed_mps", p.approach_speed_mps, 0.01, 50.0);
   m.number("climb_speed_mps", p.climb_speed_mps, 0.01, 50.0);
+  m.number("reference_accel_mps2", p.reference_accel_mps2, 0.01, 50.0);
+  m.number("reference_yaw_rate_radps", p.reference_yaw_rate_radps, 0.01, 10.0);
+  m.number("reference_yaw_accel_radps2", p.reference_yaw_accel_radps2, 0.01, 100.0);
   m.number("flare_floor_m", p.flare_floor_m, 0.0, 10.0);
   m.number("over_pad_margin_m", p.over_pad_margin_m, 0.0, 100.0);
   // The MPC's initial state (sim::PlanInit): the names are to_string(PlanInit::Mode)'s.

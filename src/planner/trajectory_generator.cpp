@@ -9,6 +9,7 @@
 #include "deckland/math/rotation.hpp"
 #include "deckland/mpc/tilt_alignment.hpp"
 #include "deckland/planner/approach_guide.hpp"
+#include "deckland/planner/heading_profile.hpp"
 
 namespace deckland::planner {
 namespace {
@@ -43,20 +44,8 @@ Ramp ramp(double v0, double v_max, double accel, double t) {
   return {speed, v * t_ramp + 0.5 * accel * t_ramp * t_ramp + v_max * (t - t_ramp)};
 }
 
-/// A heading that turns from yaw0 toward target at no more than rate: at time t, the
-/// heading [rad] and its rate, +-rate while it turns and target_rate once there [rad/s].
-struct Turn {
-  double yaw;
-  double rate;
-};
-Turn turn_toward(double yaw0, double target, double rate, double t, double target_rate) {
-  const double err = math::wrap_angle(target - yaw0);
-  return {yaw0 + std::clamp(err, -rate * t, rate * t),
-          std::abs(err) > rate * t ? std::copysign(rate, err) : target_rate};
-}
-
-/// Sets the reference's heading and heading rate from a Turn.
-void set_heading(Vector12& r, const Turn& turn) {
+/// Sets the reference's heading and heading rate from a turn.
+void set_heading(Vector12& r, const HeadingTurn& turn) {
   r(idx::kYaw) = turn.yaw;
   r(idx::kYawRate) = turn.rate;
 }
@@ -95,6 +84,7 @@ void PlannerParams::validate() const {
   positive(climb_speed_mps, "climb_speed_mps");
   positive(reference_accel_mps2, "reference_accel_mps2");
   positive(reference_yaw_rate_radps, "reference_yaw_rate_radps");
+  positive(reference_yaw_accel_radps2, "reference_yaw_accel_radps2");
   positive(pad_half_length_m, "pad_half_length_m");
   positive(pad_half_width_m, "pad_half_width_m");
   if (!(flare_floor_m >= 0.0) || !(landing_gear_height_m >= 0.0) || !(over_pad_margin_m >= 0.0)) {
@@ -193,6 +183,8 @@ bool TrajectoryGenerator::build_reference(const UavPlanState& uav, State state,
         state != State::kDescent, profile_, -params_.flare_floor_m,
         state == State::kDescent ? descent_hold_m_ : -std::numeric_limits<double>::infinity());
   }
+  const TurnLimits turn_limits{params_.reference_yaw_rate_radps,
+                               params_.reference_yaw_accel_radps2};
   for (int i = 0; i < mpc::kHorizon; ++i) {
     const double tk = (i + 1) * mpc::kStepS;
     Vector12 r = Vector12::Zero();
@@ -219,7 +211,7 @@ bool TrajectoryGenerator::build_reference(const UavPlanState& uav, State state,
         if (have_deck && (pad.p_w - x.p_w).head<2>().norm() > 2.0) {
           yaw = std::atan2(pad.p_w.y() - x.p_w.y(), pad.p_w.x() - x.p_w.x());
         }
-        set_heading(r, turn_toward(x.euler.z(), yaw, params_.reference_yaw_rate_radps, tk, 0.0));
+        set_heading(r, turn_toward(x.euler.z(), x.euler_rate.z(), yaw, turn_limits, tk));
         break;
       }
       case State::kApproach: {
@@ -241,8 +233,7 @@ bool TrajectoryGenerator::build_reference(const UavPlanState& uav, State state,
             far ? Eigen::Vector2d(carrot.speed * dir) : Eigen::Vector2d(pad.v_w.head<2>());
         r(idx::kZ) = profile_.approach_altitude_m;
         const double heading = dist > 2.0 ? std::atan2(to_usv.y(), to_usv.x()) : pad.euler.z();
-        set_heading(r,
-                    turn_toward(x.euler.z(), heading, params_.reference_yaw_rate_radps, tk, 0.0));
+        set_heading(r, turn_toward(x.euler.z(), x.euler_rate.z(), heading, turn_limits, tk));
         break;
       }
       case State::kTracking:
@@ -256,7 +247,7 @@ bool TrajectoryGenerator::build_reference(const UavPlanState& uav, State state,
         r(idx::kZ) = deck.at(uav.t_s).p_w.z() + profile_.tracking_altitude_m;
         // The pad's heading, turned to at no more than the reference yaw rate (after the
         // Approach the UAV faces the boat, not along its deck: up to half a turn).
-        set_heading(r, turn_toward(x.euler.z(), pad.euler.z(), params_.reference_yaw_rate_radps, tk,
+        set_heading(r, turn_toward(x.euler.z(), x.euler_rate.z(), pad.euler.z(), turn_limits, tk,
                                    pad.euler_rate.z()));
         break;
       }

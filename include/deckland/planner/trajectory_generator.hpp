@@ -77,6 +77,13 @@ struct PlannerParams {
   /// Approach's heading against the deck's in FOLLOW) saturated the yaw moment over the
   /// horizon. 1 rad/s is half Table 4's 2 rad/s Euler-rate bound.
   double reference_yaw_rate_radps = 1.0;
+  /// ... and change their rate at no more than this, from the UAV's own yaw rate, braking to
+  /// arrive (planner/heading_profile.hpp) [rad/s^2]. The yaw moment is the rotors' drag
+  /// torque, c_m = 0.016 m per newton (control/motor_allocation.hpp): 0.5 rad/s^2 on
+  /// I_zz = 0.185 kg m^2 (DESIGN.md §3) takes a thrust difference of 0.5 * 0.185 /
+  /// (4 * 0.016) = 1.45 N per rotor, 17 % of the 8.6 N hover thrust of the 3.5 kg UAV, which
+  /// leaves the rotors room to climb and translate meanwhile. Reaching 1 rad/s takes 2 s.
+  double reference_yaw_accel_radps2 = 0.5;
   /// How far below the deck surface the flare height reference may go [m]: the feet
   /// must be pressed onto a deck that may be rising or falling until touchdown is
   /// detected. Design choice: 0.3 m keeps the press short of a slam.

@@ -92,6 +92,17 @@ TEST(ScenarioLoader, OutOfRangeValue) {
             q + ":2: mission.max_aborted_landings: expected an integer in [0, 1000], got '2.5'");
 }
 
+TEST(ScenarioLoader, NavigationReferenceRampsAreKeys) {
+  const std::string p = write_file(
+      "ramps.yaml", "planner: {reference_accel_mps2: 1.5, reference_yaw_rate_radps: 0.5}\n");
+  const sim::Scenario s = load_scenario_file(p).scenario;
+  EXPECT_EQ(s.planner.reference_accel_mps2, 1.5);
+  EXPECT_EQ(s.planner.reference_yaw_rate_radps, 0.5);
+  const std::string q = write_file("ramps2.yaml", "planner:\n  reference_yaw_rate_radps: 0\n");
+  EXPECT_EQ(error_of([&] { load_scenario_file(q); }),
+            q + ":2: planner.reference_yaw_rate_radps: expected a number in [0.01, 10], got '0'");
+}
+
 TEST(ScenarioLoader, InconsistentModuleParametersNameTheFile) {
   // Each value is in range, but the state machine's exit radius must not be tighter than
   // its entry radius (mission::MissionParams::validate).
