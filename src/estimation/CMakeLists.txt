@@ -6,7 +6,7 @@ endif()
 deckland_module(estimation
   SOURCES chi_square.cpp usv_model.cpp wave_frequency_identifier.cpp wave_encounter.cpp
           wave_identification_job.cpp
-          usv_estimator.cpp usv_estimator_update.cpp
+          usv_estimator.cpp usv_estimator_intake.cpp usv_estimator_update.cpp
           usv_predictor.cpp
   DEPS ${_estimation_deps})
 deckland_test(estimation_test
