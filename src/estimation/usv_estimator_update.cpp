@@ -70,10 +70,6 @@ Eigen::Vector3d log_so3(const Eigen::Matrix3d& R) {
   return aa.angle() * aa.axis();
 }
 
-}  // namespace
-
-namespace {
-
 /// P H^T and H P H^T over the Jacobian's nonzero columns idx (H is zero elsewhere).
 template <int M>
 void project(const StateMatrix& P, const Eigen::Matrix<double, M, kNs>& H, const int* idx,
