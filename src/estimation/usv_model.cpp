@@ -192,20 +192,6 @@ StateMatrix continuous_A(const UsvModelParams& p, const WaveFrequencies& freq) {
   return A;
 }
 
-void DiscreteModel::propagate_mean(StateVector& x) const {
-  for (int i = 0; i < 2; ++i) {
-    const int o = i * kHorizontalBlock;
-    x.segment<kHorizontalBlock>(o) =
-        (F_h[static_cast<std::size_t>(i)] * x.segment<kHorizontalBlock>(o)).eval();
-  }
-  for (int i = 0; i < 3; ++i) {
-    const int o = sidx::kZ + i * kRestoringBlock;
-    x.segment<kRestoringBlock>(o) =
-        (F_r[static_cast<std::size_t>(i)] * x.segment<kRestoringBlock>(o)).eval();
-  }
-  x.segment<kRestBlock>(sidx::kRest) = (F_rest * x.segment<kRestBlock>(sidx::kRest)).eval();
-}
-
 SparseBlock SparseBlock::of(const Eigen::Matrix<double, kBlock, kBlock>& F) {
   SparseBlock s;
   std::uint8_t n = 0;
@@ -225,18 +211,39 @@ SparseBlock SparseBlock::of(const Eigen::Matrix<double, kBlock, kBlock>& F) {
 namespace {
 using Block = Eigen::Matrix<double, kBlock, kBlock>;
 
-/// The six diagonal blocks of F (or of Qd) in state order; block b starts at state b * kBlock.
-std::array<const Block*, kNumBlocks> blocks(const DiscreteModel& m, bool noise) {
-  if (noise) return {&m.Q_h[0], &m.Q_h[1], &m.Q_r[0], &m.Q_r[1], &m.Q_r[2], &m.Q_rest};
+/// The six diagonal blocks of F, and of Qd, in state order; block b starts at state
+/// b * kBlock.
+std::array<const Block*, kNumBlocks> F_blocks(const DiscreteModel& m) {
   return {&m.F_h[0], &m.F_h[1], &m.F_r[0], &m.F_r[1], &m.F_r[2], &m.F_rest};
+}
+std::array<const Block*, kNumBlocks> Q_blocks(const DiscreteModel& m) {
+  return {&m.Q_h[0], &m.Q_h[1], &m.Q_r[0], &m.Q_r[1], &m.Q_r[2], &m.Q_rest};
+}
+
+/// The block-diagonal matrix of the six blocks.
+StateMatrix block_diagonal(const std::array<const Block*, kNumBlocks>& blocks) {
+  StateMatrix M = StateMatrix::Zero();
+  for (std::size_t b = 0; b < blocks.size(); ++b) {
+    const int o = static_cast<int>(b) * kBlock;
+    M.block<kBlock, kBlock>(o, o) = *blocks[b];
+  }
+  return M;
 }
 static_assert(sidx::kY == kBlock && sidx::kZ == 2 * kBlock && sidx::kRoll == 3 * kBlock &&
               sidx::kPitch == 4 * kBlock && sidx::kRest == 5 * kBlock);
 }  // namespace
 
 void DiscreteModel::index_nonzeros() {
-  const auto F = blocks(*this, false);
+  const auto F = F_blocks(*this);
   for (std::size_t b = 0; b < F.size(); ++b) F_nonzeros[b] = SparseBlock::of(*F[b]);
+}
+
+void DiscreteModel::propagate_mean(StateVector& x) const {
+  const auto F = F_blocks(*this);
+  for (std::size_t b = 0; b < F.size(); ++b) {
+    const int o = static_cast<int>(b) * kBlock;
+    x.segment<kBlock>(o) = (*F[b] * x.segment<kBlock>(o)).eval();
+  }
 }
 
 void DiscreteModel::propagate_covariance(StateMatrix& P) const {
@@ -246,7 +253,7 @@ void DiscreteModel::propagate_covariance(StateMatrix& P) const {
   // (a row of F_i picks rows of P_ij), then each entry of (F_i P_ij) F_j^T is a short dot
   // product of one of its rows with one sparse row of F_j.
   using RowBlock = Eigen::Matrix<double, kBlock, kBlock, Eigen::RowMajor>;
-  const auto Q = blocks(*this, true);
+  const auto Q = Q_blocks(*this);
   for (int i = 0; i < kNumBlocks; ++i) {
     const SparseBlock& Fi = F_nonzeros[static_cast<std::size_t>(i)];
     const int oi = i * kBlock;
@@ -280,31 +287,11 @@ void DiscreteModel::propagate_covariance(StateMatrix& P) const {
 }
 
 StateMatrix DiscreteModel::dense_F() const {
-  StateMatrix F = StateMatrix::Zero();
-  for (int i = 0; i < 2; ++i) {
-    const int o = i * kHorizontalBlock;
-    F.block<kHorizontalBlock, kHorizontalBlock>(o, o) = F_h[static_cast<std::size_t>(i)];
-  }
-  for (int i = 0; i < 3; ++i) {
-    const int o = sidx::kZ + i * kRestoringBlock;
-    F.block<kRestoringBlock, kRestoringBlock>(o, o) = F_r[static_cast<std::size_t>(i)];
-  }
-  F.block<kRestBlock, kRestBlock>(sidx::kRest, sidx::kRest) = F_rest;
-  return F;
+  return block_diagonal(F_blocks(*this));
 }
 
 StateMatrix DiscreteModel::dense_Q() const {
-  StateMatrix Q = StateMatrix::Zero();
-  for (int i = 0; i < 2; ++i) {
-    const int o = i * kHorizontalBlock;
-    Q.block<kHorizontalBlock, kHorizontalBlock>(o, o) = Q_h[static_cast<std::size_t>(i)];
-  }
-  for (int i = 0; i < 3; ++i) {
-    const int o = sidx::kZ + i * kRestoringBlock;
-    Q.block<kRestoringBlock, kRestoringBlock>(o, o) = Q_r[static_cast<std::size_t>(i)];
-  }
-  Q.block<kRestBlock, kRestBlock>(sidx::kRest, sidx::kRest) = Q_rest;
-  return Q;
+  return block_diagonal(Q_blocks(*this));
 }
 
 }  // namespace deckland::estimation
