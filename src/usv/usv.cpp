@@ -146,8 +146,6 @@ void Usv::sample_level(const StateVector& x, double dt_ahead, double t, WaveLeve
   for (int i = 0; i < num_points_; ++i) {
     const auto k = static_cast<std::size_t>(i);
     const sea::SurfaceSample& s = level.surface[k];
-    level.elevation[k] = s.elevation_m;
-    level.normal[k] = s.normal_w;
     const double nz = s.normal_w.z() > 1e-6 ? s.normal_w.z() : 1e-6;
     level.gradient[k] = Eigen::Vector2d(-s.normal_w.x() / nz, -s.normal_w.y() / nz);
     level.mean_velocity_w += s.velocity_w;
@@ -180,14 +178,15 @@ void Usv::evaluate(const StateVector& x, double t, const WaveLevel& level,
     const auto k = static_cast<std::size_t>(i);
     const Eigen::Vector3d r_w = R * points_b_[k];
     const Eigen::Vector3d pt = p + r_w;
-    const double zeta = level.elevation[k] + level.gradient[k].dot(pt.head<2>() - level.p_xy[k]);
+    const double zeta =
+        level.surface[k].elevation_m + level.gradient[k].dot(pt.head<2>() - level.p_xy[k]);
     const double area = segment_area(r, zeta - pt.z() + r);
     if (area <= 0.0) {
       continue;
     }
     volume += area * segment_length_m_;
     const Eigen::Vector3d dir = P.buoyancy_direction == BuoyancyDirection::kSurfaceNormal
-                                    ? level.normal[k]
+                                    ? level.surface[k].normal_w
                                     : Eigen::Vector3d::UnitZ();
     const Eigen::Vector3d f = strip * area * dir;
     f_w += f;

@@ -170,11 +170,9 @@ class Usv {
     double t_s = 0.0;
     bool valid = false;
     bool converged = true;
-    std::array<Eigen::Vector2d, kMaxPoints> p_xy{};  ///< where it was sampled
-    std::array<double, kMaxPoints> elevation{};
-    std::array<Eigen::Vector2d, kMaxPoints> gradient{};  ///< d zeta / d(x, y)
-    std::array<Eigen::Vector3d, kMaxPoints> normal{};
-    std::array<sea::SurfaceSample, kMaxPoints> surface{};  ///< the samples themselves
+    std::array<Eigen::Vector2d, kMaxPoints> p_xy{};        ///< where it was sampled
+    std::array<sea::SurfaceSample, kMaxPoints> surface{};  ///< elevation, normal, velocity
+    std::array<Eigen::Vector2d, kMaxPoints> gradient{};    ///< d zeta / d(x, y)
     Eigen::Vector3d mean_velocity_w = Eigen::Vector3d::Zero();
   };
 
