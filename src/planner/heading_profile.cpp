@@ -29,7 +29,8 @@ HeadingTurn turn_toward(double yaw0, double rate0, double target, const TurnLimi
   // Along the turn's direction: distance d >= 0 to go, speed u (negative: the wrong way).
   const double dir = err != 0.0 ? std::copysign(1.0, err) : (rate0 < 0.0 ? -1.0 : 1.0);
   const double d = std::abs(err);
-  double u = std::clamp(dir * rate0, -w, w);
+  const double u0 = std::clamp(dir * rate0, -w, w);
+  double u = u0;
   std::array<Piece, 4> pieces{};
   int n = 0;
   double to_go = d;
@@ -50,9 +51,9 @@ HeadingTurn turn_toward(double yaw0, double rate0, double target, const TurnLimi
         peak > 0.0 ? std::max(0.0, to_go - s_accel - s_brake) / peak : 0.0, 0.0};
     pieces[static_cast<std::size_t>(n++)] = {peak / a, -a};
   }
-  // Integrate the pieces up to t, from s = 0 at speed dir * rate0 (clamped).
+  // Integrate the pieces up to t, from s = 0 at speed u0.
   double s = 0.0;
-  double v = std::clamp(dir * rate0, -w, w);
+  double v = u0;
   double left = std::max(0.0, t);
   for (int i = 0; i < n && left > 0.0; ++i) {
     const Piece& p = pieces[static_cast<std::size_t>(i)];
