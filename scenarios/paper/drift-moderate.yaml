@@ -67,7 +67,7 @@ sensors:
     sigma_px: 1.5
   odometry:                    # sensing/uav_odometry.hpp: MRS UAV state estimate at 100 Hz
     rate_hz: 100
-    sigma_pos_white_m: 0.02
+    sigma_pos_white_m: 0.0       # an INS output integrates its velocity: no white position jitter (sensing/uav_odometry.hpp)
     pos_bias_h: {sigma_m: 0.15, tau_s: 30}
     pos_bias_v: {sigma_m: 0.10, tau_s: 30}
 

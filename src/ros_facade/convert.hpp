@@ -29,7 +29,7 @@ struct Context {
   Eigen::Vector3d r_b_antenna = Eigen::Vector3d::Zero();
   /// The odometry's white position noise (UavOdometryParams::sigma_pos_white_m): the part of
   /// its covariance not common to the pad it places in its own frame [m].
-  double odometry_white_position_m = 0.02;
+  double odometry_white_position_m = 0.0;
   /// The odometry's body-rate noise (UavOdometryParams::sigma_rate_white_radps), which its
   /// message's twist covariance carries [rad/s].
   double odometry_white_rate_radps = 0.005;

@@ -23,11 +23,20 @@ namespace deckland::sensing {
 
 struct UavOdometryParams {
   double rate_hz = 100.0;  ///< MRS UAV state estimation publishes odometry at 100 Hz
-  /// Position: white 2 cm + drift 0.15 m horizontal / 0.10 m vertical (tau 30 s). For scale:
-  /// PX4 EKF2 floors the GNSS position noise at EKF2_GPS_P_NOISE = 0.5 m (0.2 m with the F9P RTK
-  /// the MRS docs recommend) and the barometer at EKF2_BARO_NOISE = 3.5 m; the wandering part
-  /// over tens of seconds of a GNSS+IMU+rangefinder fusion is a fraction of that (estimate).
-  double sigma_pos_white_m = 0.02;
+  /// Position: drift 0.15 m horizontal / 0.10 m vertical (tau 30 s). For scale: PX4 EKF2
+  /// floors the GNSS position noise at EKF2_GPS_P_NOISE = 0.5 m (0.2 m with the F9P RTK the MRS
+  /// docs recommend) and the barometer at EKF2_BARO_NOISE = 3.5 m; the wandering part over tens
+  /// of seconds of a GNSS+IMU+rangefinder fusion is a fraction of that (estimate).
+  ///
+  /// No white part by default (it was 2 cm until 2026-12-25). An INS-aided estimate's output
+  /// position is the integral of its output velocity: PX4 EKF2 propagates its output with the
+  /// IMU from the fusion horizon to the present and blends the corrections in through a
+  /// complementary filter of EKF2_TAU_POS = EKF2_TAU_VEL = 0.25 s (PX4 user guide, "ECL EKF").
+  /// Its error then moves from one 10 ms sample to the next by the velocity error times 10 ms:
+  /// 0.3 mm with the 3 cm/s below. A white 2 cm per sample moved it 2.8 cm (2.8 m/s as a
+  /// velocity), and the UAV's position loop and the pad it places in its own frame (the tags)
+  /// chased that roughness at 1 Hz (README "The Descent wobble").
+  double sigma_pos_white_m = 0.0;
   BiasParams pos_bias_h = BiasParams::gauss_markov(0.15, 30.0);
   BiasParams pos_bias_v = BiasParams::gauss_markov(0.10, 30.0);
   /// Velocity: white 3 cm/s + drift 3 cm/s (tau 5 s) (estimate; EKF2_GPS_V_NOISE floor 0.3 m/s

@@ -285,6 +285,7 @@ TEST(Uvdar, LongerRangeThanAprilTagButNoisier) {
 TEST(UavOdometry, ErrorStatisticsAndInvalidInput) {
   UavOdometryParams p;
   p.pos_bias_h = p.pos_bias_v = p.vel_bias = p.tilt_bias = p.yaw_bias = BiasParams::none();
+  p.sigma_pos_white_m = 0.02;  // 0 by default (uav_odometry.hpp); the white part still works
   UavOdometryModel odo(p, 14);
   const BodyTruth u = uav_at({1, 2, 7}, {0.1, 0.05, 1.0});
   std::vector<double> ex, ev, eth;
@@ -308,14 +309,15 @@ TEST(UavOdometry, ErrorStatisticsAndInvalidInput) {
   ASSERT_TRUE(m.has_value());
   EXPECT_FALSE(m->valid);
   EXPECT_EQ(m->status, MeasurementStatus::kInvalidInput);
-  // Defaults: the drift makes the error larger than the white part alone.
+  // Defaults: no white position part; the vertical drift (0.10 m) makes the error.
+  EXPECT_EQ(UavOdometryParams{}.sigma_pos_white_m, 0.0);
   UavOdometryModel def(UavOdometryParams{}, 15);
   std::vector<double> ez;
   for (int k = 0; k < 60000; ++k) {
     auto o = def.step(k * 0.01, u);
     if (o && o->valid) ez.push_back(o->p_w_c.z() - u.p_w.z());
   }
-  EXPECT_GT(moments(ez).std(), 2.0 * UavOdometryParams{}.sigma_pos_white_m);
+  EXPECT_GT(moments(ez).std(), 0.5 * UavOdometryParams{}.pos_bias_v.steady_state_sigma());
 }
 
 TEST(UavOdometry, DriftIsSmoothAndThePositionDriftRateIsInTheVelocity) {

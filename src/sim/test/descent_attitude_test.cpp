@@ -49,10 +49,12 @@ Scenario calm_drift() {
   return s;
 }
 
-/// The models before issue 15: first-order odometry drift, white boat acceleration.
+/// The models before issue 15: first-order odometry drift with a white 2 cm position part,
+/// white boat acceleration.
 Scenario calm_drift_old_models() {
   Scenario s = calm_drift();
   s.uav_odometry.drift_order = 1;
+  s.uav_odometry.sigma_pos_white_m = 0.02;
   for (estimation::DofModelParams* d : {&s.estimator.model.surge, &s.estimator.model.sway}) {
     d->accel_noise_psd = 0.05;
     d->drift_accel_std = 0.0;
@@ -80,15 +82,16 @@ TEST(DescentAttitude, CalmSeaTiltIsBelowTheOldModels) {
     const Tilt old = descent_tilt(calm_drift_old_models(), seed);
     std::printf("seed %llu: Descent tilt std roll/pitch %.2f/%.2f deg (old models %.2f/%.2f)\n",
                 static_cast<unsigned long long>(seed), now.roll, now.pitch, old.roll, old.pitch);
-    // Measured 2026-12-22: 2.28/1.47, 1.47/1.39, 1.76/1.90 deg (old models 2.38/2.72,
-    // 2.06/2.81, 2.66/2.73). The bound is the measured worst with margin, a regression
-    // bound, not the issue's 0.5 deg target, which this does not reach yet.
-    EXPECT_LT(now.roll, 2.6);
-    EXPECT_LT(now.pitch, 2.6);
+    // Measured 2026-12-25 (no white odometry position part): 1.03/1.63, 1.14/1.29,
+    // 1.57/1.33 deg (old models 2.51/3.24, 2.22/2.97, 3.10/2.78); on 2026-12-22, with it:
+    // 1.59/1.53, 1.77/1.25, 2.06/1.85. The bound is the measured worst with margin, a
+    // regression bound, not the issue's 0.5 deg target, which this does not reach yet.
+    EXPECT_LT(now.roll, 2.2);
+    EXPECT_LT(now.pitch, 2.2);
     now_sum += now.roll + now.pitch;
     old_sum += old.roll + old.pitch;
   }
-  EXPECT_LT(now_sum, 0.8 * old_sum);  // measured 0.67
+  EXPECT_LT(now_sum, 0.65 * old_sum);  // measured 0.48
 }
 
 }  // namespace
