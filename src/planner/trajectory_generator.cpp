@@ -71,6 +71,23 @@ mpc::WeightSet PhaseWeights::follow_default() {
   return make_weights({30, 30, 40, 1, 1, 50, 50, 50, 50, 1, 1, 1});
 }
 
+// Descent: Table 4 without FAA (the paper's Q far from the deck), but with the horizontal
+// position at 3 instead of 30 (our change, issue 15 item 1; README "The Descent wobble").
+// At 30 on every stage the plan nulls a centimetre of the pad estimate's wander within a
+// fraction of a second. That wander is mostly the boat GNSS's Doppler noise (0.1 m/s at 5 Hz)
+// through the estimated pad velocity (the deck's own acceleration is ~0.01 m/s^2 on a calm
+// sea), and following it tilted the UAV by 1.3 deg std in Descent. In Descent the UAV only has
+// to stay over the pad; the Flare (Table 4, 30) makes the touchdown precise. Chosen among
+// 30 / 10 / 3 / 1 on seeds no judging campaign uses: calm-sea Descent tilt std (drift-moderate
+// with A = 0.01 m, seeds 11-16) 1.31 / 1.01 / 0.79 / 0.76 deg; campaign-drift-moderate at seed
+// 77, 40 runs, position mean 0.108 / 0.109 / 0.108 / 0.116 m, roll std 1.12 / 1.14 / 1.20 /
+// 1.21 deg; square path and wind at seed 77 unchanged within their noise at 3.
+mpc::WeightSet PhaseWeights::descent_default() {
+  mpc::WeightSet w = mpc::WeightSet::descent_table4();
+  w.q[0].base = w.q[1].base = 3.0;
+  return w;
+}
+
 void PlannerParams::validate() const {
   auto positive = [](double v, const char* name) {
     if (!(v > 0.0) || !std::isfinite(v)) {

@@ -49,11 +49,13 @@ namespace deckland::planner {
 struct PhaseWeights {
   mpc::WeightSet navigation = navigation_default();
   mpc::WeightSet follow = follow_default();
-  mpc::WeightSet descent = mpc::WeightSet::descent_table4();
+  mpc::WeightSet descent = descent_default();
   mpc::WeightSet flare = mpc::WeightSet::flare_table4();
 
   static mpc::WeightSet navigation_default();
   static mpc::WeightSet follow_default();
+  /// Table 4's bases without FAA, with the horizontal position at 3 (trajectory_generator.cpp).
+  static mpc::WeightSet descent_default();
 };
 
 /// The planner's own parameters; h_a, h_t, v_la, v_fa, the flare height, the guide
