@@ -72,19 +72,26 @@ mpc::WeightSet PhaseWeights::follow_default() {
 }
 
 // Descent: Table 4 without FAA (the paper's Q far from the deck), but with the horizontal
-// position at 3 instead of 30 (our change, issue 15 item 1; README "The Descent wobble").
-// At 30 on every stage the plan nulls a centimetre of the pad estimate's wander within a
-// fraction of a second. That wander is mostly the boat GNSS's Doppler noise (0.1 m/s at 5 Hz)
-// through the estimated pad velocity (the deck's own acceleration is ~0.01 m/s^2 on a calm
-// sea), and following it tilted the UAV by 1.3 deg std in Descent. In Descent the UAV only has
-// to stay over the pad; the Flare (Table 4, 30) makes the touchdown precise. Chosen among
-// 30 / 10 / 3 / 1 on seeds no judging campaign uses: calm-sea Descent tilt std (drift-moderate
-// with A = 0.01 m, seeds 11-16) 1.31 / 1.01 / 0.79 / 0.76 deg; campaign-drift-moderate at seed
-// 77, 40 runs, position mean 0.108 / 0.109 / 0.108 / 0.116 m, roll std 1.12 / 1.14 / 1.20 /
-// 1.21 deg; square path and wind at seed 77 unchanged within their noise at 3.
+// position weighted 3 + 27 e^(-2 d) instead of 30, d the feet's height above the deck (eq. 25's
+// form; our change, issue 15 item 1; README "The Descent wobble"): 3 in most of the Descent,
+// 8.5 at the 0.8 m flare height, Table 4's 30 at the deck. At 30 on every stage the plan nulled
+// a centimetre of the pad estimate's wander within a fraction of a second. That wander is
+// mostly the boat GNSS's Doppler noise (0.1 m/s at 5 Hz) through the estimated pad velocity
+// (the deck's own acceleration is ~0.01 m/s^2 on a calm sea), and following it tilted the UAV
+// by 1.3 deg std in Descent. High up, the UAV only has to stay over the pad; the Flare (Table
+// 4) makes the touchdown precise. Chosen on seeds no judging campaign uses, calm-sea Descent
+// tilt std (drift-moderate with A = 0.01 m, seeds 11-16) / campaign-drift-moderate at seed 77
+// (40 runs) position mean and roll std / mpc-replay's seven rows, RMS touchdown tilt:
+//   30 (Table 4):       1.31 deg / 0.108 m, 1.12 deg / 1.14 deg
+//   3:                  0.79 deg / 0.108 m, 1.20 deg / 1.48 deg
+//   3 + 27 e^(-2 d):    0.82 deg / 0.109 m, 1.15 deg / 1.17 deg
+//   3 + 27 e^(-d):      0.90 deg / 0.110 m, 1.14 deg / 1.09 deg
+// (10 and 1: 1.01 and 0.76 deg calm, 0.109 and 0.116 m.) A flat 3 let the UAV reach the flare
+// height off the centre, and the Flare's 30 then moved it sideways during the alignment
+// (replay row 700: 2.5 deg roll at touchdown, 0.5 with 30).
 mpc::WeightSet PhaseWeights::descent_default() {
   mpc::WeightSet w = mpc::WeightSet::descent_table4();
-  w.q[0].base = w.q[1].base = 3.0;
+  w.q[0] = w.q[1] = mpc::WeightTerm{3.0, 27.0, 2.0};
   return w;
 }
 

@@ -54,7 +54,8 @@ struct PhaseWeights {
 
   static mpc::WeightSet navigation_default();
   static mpc::WeightSet follow_default();
-  /// Table 4's bases without FAA, with the horizontal position at 3 (trajectory_generator.cpp).
+  /// Table 4's bases without FAA, with the horizontal position at 3 + 27 e^(-2 d)
+  /// (trajectory_generator.cpp).
   static mpc::WeightSet descent_default();
 };
 

@@ -82,9 +82,9 @@ TEST(DescentAttitude, CalmSeaTiltIsBelowTheOldModels) {
     const Tilt old = descent_tilt(calm_drift_old_models(), seed);
     std::printf("seed %llu: Descent tilt std roll/pitch %.2f/%.2f deg (old models %.2f/%.2f)\n",
                 static_cast<unsigned long long>(seed), now.roll, now.pitch, old.roll, old.pitch);
-    // Measured 2026-12-25, with the Descent's horizontal weight at 3: 0.64/0.94, 0.66/0.70,
-    // 0.87/0.82 deg (old models 1.53/1.73, 1.50/1.88, 1.71/1.87). With the weight at 30 and no
-    // white odometry position part: 1.03/1.63, 1.14/1.29, 1.57/1.33; on 2026-12-22, with it:
+    // Measured 2026-12-25, with the Descent's horizontal weight 3 + 27 e^(-2 d): 0.68/0.94,
+    // 0.68/0.76, 0.96/0.87 deg (old models 1.58/1.80, 1.57/1.92, 1.75/1.91). With it at 30 and
+    // no white odometry position part: 1.03/1.63, 1.14/1.29, 1.57/1.33; on 2026-12-22, with it:
     // 1.59/1.53, 1.77/1.25, 2.06/1.85. The bound is the measured worst with margin, a
     // regression bound, not the 0.5 deg target, which this does not reach yet.
     EXPECT_LT(now.roll, 1.3);
@@ -92,7 +92,7 @@ TEST(DescentAttitude, CalmSeaTiltIsBelowTheOldModels) {
     now_sum += now.roll + now.pitch;
     old_sum += old.roll + old.pitch;
   }
-  EXPECT_LT(now_sum, 0.65 * old_sum);  // measured 0.45
+  EXPECT_LT(now_sum, 0.65 * old_sum);  // measured 0.46
 }
 
 }  // namespace
