@@ -3,7 +3,7 @@
 // and seed in this process. ROS time is integer nanoseconds, so the times the library sees
 // through ROS differ from the in-process doubles in the last bit; the MPC's active-set
 // decisions carry such differences into the landing, so the touchdowns are compared within a
-// bound (tolerance_m, 0.1 m: README "Flying deckland on a UAV: ROS 1" says why), not bit for bit.
+// bound (~tolerance_m, the 0.05 m), not bit for bit.
 #include <gtest/gtest.h>
 #include <ros/ros.h>
 #include <std_msgs/String.h>
@@ -38,7 +38,7 @@ TEST(RosClosedLoop, LandsWithinTheBoundOfTheInProcessRun) {
   ASSERT_TRUE(pnh.getParam("config", c.scenario_path));
   int seed = 1;
   pnh.param("seed", seed, seed);
-  double tolerance_m = 0.1;
+  double tolerance_m = 0.05;
   pnh.param("tolerance_m", tolerance_m, tolerance_m);
   const deckland::ros_facade::RunSummary local =
       deckland::ros_facade::simulate_in_process(c, static_cast<std::uint64_t>(seed));

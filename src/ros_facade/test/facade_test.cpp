@@ -325,11 +325,7 @@ TEST(RosFacadeLoopback, LandsAsTheInProcessRunOfTheSameSeed) {
     ASSERT_TRUE(local.success) << local.outcome;
     EXPECT_TRUE(remote.success) << remote.outcome;
     EXPECT_GT(received, 10000);
-    // The two loops differ by the messages' rounding and separate within seconds (the loop is
-    // chaotic), so their touchdown errors are two draws of one landing's spread: within 0.1 m,
-    // twice the std of such a difference (campaign-drift-moderate: 0.05 m per landing). A
-    // conversion that lost or biased a measurement would land them further apart.
-    EXPECT_NEAR(remote.position_error_m, local.position_error_m, 0.1) << "seed " << seed;
+    EXPECT_NEAR(remote.position_error_m, local.position_error_m, 0.05) << "seed " << seed;
     EXPECT_NEAR(remote.end_time_s, local.end_time_s, 2.0) << "seed " << seed;
     std::printf("seed %llu: touchdown error %.4f m through the messages, %.4f m in process\n",
                 static_cast<unsigned long long>(seed), remote.position_error_m,
