@@ -13,6 +13,7 @@
 #include "deckland/ros_facade/facade.hpp"
 #include "deckland/sensing/apriltag.hpp"
 #include "deckland/sensing/measurements.hpp"
+#include "deckland/sensing/uav_odometry.hpp"
 
 namespace deckland::ros_facade::detail {
 
@@ -29,10 +30,10 @@ struct Context {
   Eigen::Vector3d r_b_antenna = Eigen::Vector3d::Zero();
   /// The odometry's white position noise (UavOdometryParams::sigma_pos_white_m): the part of
   /// its covariance not common to the pad it places in its own frame [m].
-  double odometry_white_position_m = 0.0;
+  double odometry_white_position_m = sensing::UavOdometryParams{}.sigma_pos_white_m;
   /// The odometry's body-rate noise (UavOdometryParams::sigma_rate_white_radps), which its
   /// message's twist covariance carries [rad/s].
-  double odometry_white_rate_radps = 0.005;
+  double odometry_white_rate_radps = sensing::UavOdometryParams{}.sigma_rate_white_radps;
   sensing::CameraMount apriltag_mount{};
 };
 
